@@ -49,6 +49,13 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("  capillary p_c      {:.4g} Pa{}\n", m.capillary_pressure,
              c->capillary.mode == CapillaryMode::off ? " (capillary.pressure = \"off\")"
              : c->capillary.mode == CapillaryMode::automatic ? " (eqs. 3-4)" : " (imposed)");
+  if (m.capillary_pressure != 0.0) {
+    if (c->capillary.method == CapillaryMethod::background)
+      fmt::print("  capillary method   background: solver pressure measured from p_c, no CSF force needed\n");
+    else
+      fmt::print("  capillary method   csf: CSF force 2 p_c n at the front, resin in tension by {:.4g} Pa\n",
+                 m.capillary_pressure);
+  }
   return 0;
 }
 

@@ -36,9 +36,16 @@ struct PreformProperties {
   double forchheimer = 0.0;        // F_iner of eq. (2), dimensionless; 0 switches the term off
 };
 
+// How the capillary jump at the front enters the weakly compressible solver (model.md, "Weakly
+// compressible closure"): `background` measures the solver's pressure from p_c, so the front is at zero
+// solver pressure, the resin is never put in tension by p_c and c_s need not cover |p_c|; `csf` is the
+// paper's literal form (pressure from 0, CSF force 2 p_c n at the front, c_s covering |p_c|).
+enum class CapillaryMethod { background, csf };
+
 struct CapillarySettings {
   CapillaryMode mode = CapillaryMode::off;
   double pressure = 0.0;           // Pa, only for mode == fixed (sign as eq. 3: negative when wetting)
+  CapillaryMethod method = CapillaryMethod::background;
 };
 
 struct SphSettings {

@@ -14,7 +14,7 @@ const std::vector<TableSchema>& all_tables() {
        {"solver", "dimension", "end_time", "output_interval", "fill_threshold", "gravity"}},
       {"resin", false, {"viscosity", "density", "surface_tension", "contact_angle"}},
       {"preform", false, {"porosity", "permeability", "forchheimer"}},
-      {"capillary", false, {"pressure"}},
+      {"capillary", false, {"pressure", "method"}},
       {"sph",
        false,
        {"spacing", "smoothing_ratio", "kernel", "max_density_variation", "sound_speed", "time_step", "cfl",

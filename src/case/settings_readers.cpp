@@ -54,8 +54,9 @@ PreformProperties read_preform(const TableReader& preform) {
   return properties;
 }
 
-CapillarySettings read_capillary(const TableReader& capillary, const ResinProperties& resin) {
-  capillary.reject_unknown_keys(schema_keys("capillary"));
+namespace {
+
+CapillarySettings read_capillary_pressure(const TableReader& capillary, const ResinProperties& resin) {
   const TomlValue* pressure = capillary.find("pressure");
   if (pressure == nullptr) return {};
   if (pressure->is_integer() || pressure->is_floating()) {
@@ -79,6 +80,16 @@ CapillarySettings read_capillary(const TableReader& capillary, const ResinProper
   capillary.fail("pressure",
                  fmt::format("unknown value {}, accepted values: \"off\", \"auto\" or a pressure in Pa{}",
                              quote_toml_string(mode), did_you_mean(mode, modes)));
+}
+
+}  // namespace
+
+CapillarySettings read_capillary(const TableReader& capillary, const ResinProperties& resin) {
+  capillary.reject_unknown_keys(schema_keys("capillary"));
+  CapillarySettings settings = read_capillary_pressure(capillary, resin);
+  settings.method = capillary.choice_or<CapillaryMethod>(
+      "method", {{"background", CapillaryMethod::background}, {"csf", CapillaryMethod::csf}}, settings.method);
+  return settings;
 }
 
 SphSettings read_sph(const TableReader& sph) {

@@ -120,10 +120,12 @@ void append_data_array(std::string& xml, std::string_view name, int components,
                  vtk_type_name<T>(), name, components, encode_vtk_binary(values));
 }
 
-void append_point_data(std::string& xml, const Particles& particles) {
+void append_point_data(std::string& xml, const Particles& particles, double pressure_datum) {
   xml += "      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
   append_data_array(xml, "velocity", 3, as_xyz(particles.vx, particles.vy));
-  append_data_array(xml, "pressure", 1, particles.p);
+  std::vector<double> pressure = particles.p;
+  for (double& p : pressure) p += pressure_datum;
+  append_data_array(xml, "pressure", 1, pressure);
   append_data_array(xml, "density", 1, particles.rho);
   append_data_array(xml, "mass", 1, particles.m);
   append_data_array(xml, "kind", 1, kind_codes(particles.kind));
@@ -142,7 +144,7 @@ void append_points_and_verts(std::string& xml, const Particles& particles) {
   xml += "      </Verts>\n";
 }
 
-std::string vtp_document(const Particles& particles, double time) {
+std::string vtp_document(const Particles& particles, double time, double pressure_datum) {
   const std::size_t n = particles.size();
   std::string xml;
   xml += "<?xml version=\"1.0\"?>\n";
@@ -160,7 +162,7 @@ std::string vtp_document(const Particles& particles, double time) {
                  "    <Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
                  "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
                  n);
-  append_point_data(xml, particles);
+  append_point_data(xml, particles, pressure_datum);
   append_points_and_verts(xml, particles);
   xml += "    </Piece>\n";
   xml += "  </PolyData>\n";
@@ -184,9 +186,10 @@ std::string xml_attribute_escaped(std::string_view text) {
 
 }  // namespace
 
-void write_vtp(const std::filesystem::path& file, const Particles& particles, double time) {
+void write_vtp(const std::filesystem::path& file, const Particles& particles, double time,
+               double pressure_datum) {
   check_consistent(particles);
-  write_file_atomically(file, vtp_document(particles, time));
+  write_file_atomically(file, vtp_document(particles, time, pressure_datum));
 }
 
 PvdCollection::PvdCollection(std::filesystem::path pvd_file) : pvd_file_(std::move(pvd_file)) {

@@ -14,8 +14,11 @@ namespace lcmsph {
 // arrays velocity (3 components, z = 0), pressure, density, mass (Float64), kind (UInt8: 0 resin,
 // 1 wall, 2 inlet) and tag (Int32), and the simulated time as FieldData "TimeValue".
 // Arrays are inline base64 "binary" (UInt64 headers, little endian); the file is written atomically.
+// `pressure_datum` is added to the particles' (solver) pressures, so that the file holds the pressure
+// relative to ambient.
 // Throws std::invalid_argument if the particle arrays differ in length, std::runtime_error on I/O errors.
-void write_vtp(const std::filesystem::path& file, const Particles& particles, double time);
+void write_vtp(const std::filesystem::path& file, const Particles& particles, double time,
+               double pressure_datum = 0.0);
 
 // A ParaView .pvd time collection. The file is rewritten (atomically) on construction, as an empty
 // collection, and after every add(), so it is valid at any moment of a run, including after a crash.

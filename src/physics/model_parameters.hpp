@@ -15,6 +15,11 @@ struct ModelParameters {
   double spacing = 0.0;          // particle spacing dx, m
   double smoothing_length = 0.0; // h, m
   double capillary_pressure = 0.0;  // p_c of eqs. (3)-(4) or imposed, Pa (0: off)
+  // The pressure at rest density, from which the solver's particle pressures are measured (model.md:
+  // "the pressure is measured from a background pressure"): p = pressure_datum + c_s^2 (rho - rho_0).
+  // A free surface of the symmetric SPH sums sits at solver pressure 0, i.e. at the datum, so with the
+  // datum at p_c the front needs no surface force and the resin carries no capillary tension.
+  double pressure_datum = 0.0;
   Vec2 gravity{0.0, 0.0};
   DarcyForm darcy = DarcyForm::local;
   ViscosityForm viscous = ViscosityForm::strain_rate;
@@ -25,6 +30,8 @@ struct ModelParameters {
   // eps mu / K: in the interstitial-velocity form (model.md) the Darcy drag is -(eps mu / K) v / rho
   // and the steady pressure gradient is -(eps mu / K) v.
   double darcy_coefficient() const { return porosity * viscosity / permeability; }
+  // The jump from the datum to p_c that the CSF force (eq. 18) has to carry at the front.
+  double capillary_jump() const { return capillary_pressure - pressure_datum; }
 };
 
 }  // namespace lcmsph

@@ -37,7 +37,8 @@ double capillary_pressure_of(const Case& c) {
 }
 
 // Eq. (14): c_s^2 ~ max(U^2/zeta, mu U/(rho L zeta), F L/zeta) with the body force F covering the Darcy
-// drag eps mu U/(K rho) and gravity, plus |p_c|/(rho zeta) so that the capillary tension stays within zeta.
+// drag eps mu U/(K rho) and gravity, plus |p_c - datum|/(rho zeta) so that the capillary tension that the
+// CSF force carries stays within zeta (zero with the background-pressure method).
 void choose_sound_speed(const Case& c, DerivedParameters& d) {
   if (c.sph.sound_speed) {
     d.model.sound_speed = *c.sph.sound_speed;
@@ -52,7 +53,7 @@ void choose_sound_speed(const Case& c, DerivedParameters& d) {
       {U * U / zeta, "eq. (14) velocity term U^2/zeta"},
       {mu * U / (rho * L * zeta), "eq. (14) viscous term mu U/(rho L zeta)"},
       {body_force * L / zeta, "eq. (14) body-force term F L/zeta (Darcy drag)"},
-      {std::abs(d.model.capillary_pressure) / (rho * zeta), "capillary term |p_c|/(rho zeta)"},
+      {std::abs(d.model.capillary_jump()) / (rho * zeta), "capillary term |p_c|/(rho zeta)"},
   };
   const Term* best = std::max_element(std::begin(terms), std::end(terms),
                                       [](const Term& a, const Term& b) { return a.c2 < b.c2; });
@@ -69,7 +70,7 @@ void choose_time_step(const Case& c, DerivedParameters& d) {
   const double h = d.model.smoothing_length, rho = c.resin.density, mu = c.resin.viscosity;
   const double acceleration = d.model.darcy_coefficient() * d.max_gate_velocity / rho +
                               norm(c.simulation.gravity) +
-                              2.0 * std::abs(d.model.capillary_pressure) / (rho * h);
+                              2.0 * std::abs(d.model.capillary_jump()) / (rho * h);
   struct Limit { double dt; const char* name; };
   const Limit limits[] = {
       {c.sph.cfl * h / (d.model.sound_speed + d.max_gate_velocity), "CFL"},
@@ -100,6 +101,7 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
   m.darcy = c.sph.darcy;
   m.viscous = c.sph.viscosity;
   m.capillary_pressure = capillary_pressure_of(c);
+  m.pressure_datum = c.capillary.method == CapillaryMethod::background ? m.capillary_pressure : 0.0;
   d.gradient_moment = lattice_gradient_moment(c.sph.kernel, c.sph.smoothing_ratio);
   m.gradient_correction = 1.0 / d.gradient_moment;
 

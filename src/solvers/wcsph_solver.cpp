@@ -68,7 +68,7 @@ WcsphSolver::WcsphSolver(const Case& c)
 }
 
 bool WcsphSolver::needs_air_lattice() const {
-  return derived_.model.capillary_pressure != 0.0 || shifting_coefficient_ > 0.0;
+  return derived_.model.capillary_jump() != 0.0 || shifting_coefficient_ > 0.0;
 }
 
 void WcsphSolver::rebuild_neighbours() {
@@ -114,7 +114,7 @@ void WcsphSolver::evaluate_rates() {
 
   continuity(P, lists_, pair_kernels_, F);
   add_symmetric_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
-  if (model.capillary_pressure != 0.0) compute_colour_gradients(P, air_, kernel_, model.gradient_correction, F);
+  if (model.capillary_jump() != 0.0) compute_colour_gradients(P, air_, kernel_, model.gradient_correction, F);
   if (model.viscous == ViscosityForm::strain_rate) {
     strain_rate(P, lists_, pair_kernels_, F);
     prepare_viscous_factors(P, F);
@@ -123,7 +123,7 @@ void WcsphSolver::evaluate_rates() {
   add_darcy_drag(P, lists_, pair_kernels_, model, kernel_.value(0.0), F);
   add_forchheimer_drag(P, model, F);
   add_gravity(P, model.gravity, F);
-  add_capillary_force(P, model.capillary_pressure, F);
+  add_capillary_force(P, model.capillary_jump(), F);
   }  // omp parallel
 }
 
@@ -217,6 +217,7 @@ FlowDiagnostics WcsphSolver::diagnostics() const {
   if (d.resin_particles == 0) d.front_xmin = d.front_xmax = d.front_ymin = d.front_ymax = std::nan("");
   d.filled_fraction = d.resin_volume / derived_.cavity_area;
   d.gate_pressures = inflow_->gate_pressures(P, kernel_, derived_.model);
+  for (double& p : d.gate_pressures) p += derived_.model.pressure_datum;  // relative to ambient
   d.injected_volume = injected_volume_;
   d.vented_volume = outflow_.vented_volume;
   d.total_particles = P.size();

@@ -18,7 +18,7 @@ struct Particles {
   std::vector<double> x, y;    // position, m
   std::vector<double> vx, vy;  // interstitial velocity, m/s
   std::vector<double> rho;     // density, kg/m^3
-  std::vector<double> p;       // pressure relative to ambient, Pa (from eq. 13, or extrapolated)
+  std::vector<double> p;       // solver pressure, Pa: relative to ModelParameters::pressure_datum (eq. 13)
   std::vector<double> m;       // mass per unit depth, kg/m
   std::vector<ParticleKind> kind;
   std::vector<std::int32_t> tag;  // inlet: gate index; wall: -1; resin: gate it came from
