@@ -1,5 +1,7 @@
 #include "boundary/air_lattice.hpp"
 
+#include "sph/cloud_in_cell.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -19,24 +21,7 @@ AirLattice::AirLattice(Vec2 origin, double spacing, long nx, long ny, std::vecto
 }
 
 void AirLattice::update(const Particles& P) {
-  std::vector<double> occupancy(types_.size(), 0.0);
-  const double inv_dx = 1.0 / dx_;
-  for (std::size_t k = 0; k < P.size(); ++k) {
-    if (P.kind[k] != ParticleKind::resin) continue;
-    // Bilinear weights on the four surrounding nodes, in units of the node's cell volume dx^2.
-    const double fx = (P.x[k] - origin_.x) * inv_dx - 0.5, fy = (P.y[k] - origin_.y) * inv_dx - 0.5;
-    const long i = static_cast<long>(std::floor(fx)), j = static_cast<long>(std::floor(fy));
-    const double tx = fx - i, ty = fy - j;
-    const double share = P.m[k] / P.rho[k] * inv_dx * inv_dx;
-    const double wx[2] = {1.0 - tx, tx}, wy[2] = {1.0 - ty, ty};
-    for (int b = 0; b < 2; ++b) {
-      for (int a = 0; a < 2; ++a) {
-        const long ii = i + a, jj = j + b;
-        if (ii < 0 || jj < 0 || ii >= nx_ || jj >= ny_) continue;
-        occupancy[static_cast<std::size_t>(jj * nx_ + ii)] += share * wx[a] * wy[b];
-      }
-    }
-  }
+  const std::vector<double> occupancy = resin_occupancy(P, NodeGrid{origin_, dx_, nx_, ny_});
   const double cell = dx_ * dx_;
   for (std::size_t c = 0; c < air_.size(); ++c) {
     if (types_[c] == LatticeNode::ambient) continue;  // fixed

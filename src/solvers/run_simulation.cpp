@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "output/atomic_file.hpp"
+#include "output/fill_time_map.hpp"
 #include "output/progress.hpp"
 #include "output/timeseries_writer.hpp"
 #include "output/vtp_writer.hpp"
@@ -44,8 +45,9 @@ std::vector<double> timeseries_row(const FlowDiagnostics& d, long long steps) {
 // Observers of one run: everything written to the output directory.
 class RunRecorder {
  public:
-  RunRecorder(const Case& c, const std::filesystem::path& dir)
-      : case_(c), dir_(dir), series_(dir / "timeseries.csv", timeseries_columns(c)) {
+  RunRecorder(const Case& c, const std::filesystem::path& dir, const WcsphSolver& solver)
+      : case_(c), dir_(dir), series_(dir / "timeseries.csv", timeseries_columns(c)),
+        fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)) {
     if (c.output.snapshots) {
       std::filesystem::create_directories(dir / "particles");
       pvd_.emplace(dir / "particles.pvd");
@@ -62,15 +64,19 @@ class RunRecorder {
     particles_max_ = std::max(particles_max_, d.total_particles);
   }
 
-  void snapshot(const Particles& particles, double time, const std::string& name) {
+  void track_fill(const WcsphSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
+  void write_fill_map() const { fill_map_.write_csv(dir_ / "fill_time.csv"); }
+
+  void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name) {
     if (!pvd_) return;
     const std::string relative = "particles/" + name + ".vtp";
-    write_vtp(dir_ / relative, particles, time);
+    write_vtp(dir_ / relative, particles, time, pressure_datum);
     pvd_->add(time, relative);
   }
 
   void snapshot(const WcsphSolver& solver) {
-    snapshot(solver.particles(), solver.time(), fmt::format("snapshot_{:05d}", snapshots_++));
+    snapshot(solver.particles(), solver.time(), solver.derived().model.pressure_datum,
+             fmt::format("snapshot_{:05d}", snapshots_++));
   }
 
   RunSummary summary(const WcsphSolver& solver) const {
@@ -88,6 +94,7 @@ class RunRecorder {
   const Case& case_;
   std::filesystem::path dir_;
   TimeseriesWriter series_;
+  FillTimeMap fill_map_;
   std::optional<PvdCollection> pvd_;
   int snapshots_ = 0;
   double max_density_variation_ = 0.0;
@@ -122,7 +129,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   write_file_atomically(options.out_dir / "case.toml", c.toml_text);
 
   WcsphSolver solver(c);
-  RunRecorder recorder(c, options.out_dir);
+  RunRecorder recorder(c, options.out_dir, solver);
   ProgressReporter progress(stderr, c.simulation.end_time, c.simulation.output_interval,
                             options.show_progress && stream_is_terminal(stderr));
   const double output_interval = c.simulation.output_interval;
@@ -142,6 +149,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
 
   recorder.sample(solver);
   recorder.snapshot(solver);
+  recorder.track_fill(solver);
   double particle_steps = 0.0;
   while (status.empty()) {
     particle_steps += static_cast<double>(solver.particles().size());
@@ -172,6 +180,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
         recorder.sample(solver);  // the state that failed, so the series and maxima show it
         break;
       }
+      recorder.track_fill(solver);
       last_good = solver.particles();
       last_good_time = t;
       last_good_steps = solver.steps();
@@ -194,8 +203,10 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
 
   if (status == "diverged") {
     solver.restore(last_good, last_good_time, last_good_steps);
-    recorder.snapshot(last_good, last_good_time, "last_good");
+    recorder.snapshot(last_good, last_good_time, solver.derived().model.pressure_datum, "last_good");
   }
+  if (status != "diverged") recorder.track_fill(solver);
+  recorder.write_fill_map();
   const double wall_s = wall_elapsed();
   const std::optional<double> fill_time = s.fill_time_s;
   s = recorder.summary(solver);

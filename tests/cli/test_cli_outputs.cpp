@@ -126,10 +126,29 @@ ContractRun* OutputContract::run_ = nullptr;
 
 TEST_F(OutputContract, ExitsZeroAndWritesEveryFile) {
   EXPECT_EQ(run_->result.exit_code, 0) << run_->result.output;
-  for (const char* file : {"timeseries.csv", "summary.json", "case.toml", "particles.pvd"}) {
+  for (const char* file : {"timeseries.csv", "summary.json", "case.toml", "particles.pvd", "fill_time.csv"}) {
     EXPECT_TRUE(fs::is_regular_file(out() / file)) << file << " missing in " << out();
   }
   EXPECT_TRUE(fs::is_directory(out() / "particles"));
+}
+
+// fill_time.csv: one row per cavity node; the share of nodes wetted by the end agrees with the filled
+// fraction within one column of nodes (the strip is 30 columns long), and no node is wetted after the end.
+TEST_F(OutputContract, FillTimeMapAgreesWithTheFilledFraction) {
+  const Csv map = read_csv(out() / "fill_time.csv");
+  ASSERT_EQ(map.header, (std::vector<std::string>{"x_m", "y_m", "fill_time_s"}));
+  const Csv series = read_csv(out() / "timeseries.csv");
+  const double filled = series.rows.back()[series.column("filled_fraction")];
+  std::size_t wetted = 0;
+  for (const auto& row : map.rows) {
+    if (std::isnan(row[2])) continue;
+    ++wetted;
+    EXPECT_GE(row[2], 0.0);
+    EXPECT_LE(row[2], kEndTime + 1e-9);
+  }
+  ASSERT_FALSE(map.rows.empty());
+  const double fraction = static_cast<double>(wetted) / static_cast<double>(map.rows.size());
+  EXPECT_NEAR(fraction, filled, 1.0 / 30.0) << wetted << " of " << map.rows.size() << " nodes";
 }
 
 TEST_F(OutputContract, TimeseriesHasTheDocumentedColumns) {
