@@ -21,7 +21,10 @@ constexpr double kMilestones[] = {0.5, 0.9, 0.95, 0.99};
 constexpr int kHealthCheckEvery = 20;  // steps between NaN / density checks (and good-state backups)
 
 std::vector<std::string> timeseries_columns(const Case& c) {
-  std::vector<std::string> columns = {"time_s",        "filled_fraction", "front_xmin_m",
+  // filled_fraction_mean: the time average of the filled fraction since the previous row. The gate turns
+  // a whole row of buffer particles into resin at once, every dx / U, so the filled fraction itself is a
+  // staircase about U w t / A; its mean over an output interval of a row period or more is not.
+  std::vector<std::string> columns = {"time_s",        "filled_fraction", "filled_fraction_mean", "front_xmin_m",
                                       "front_xmax_m",  "front_ymin_m",    "front_ymax_m",
                                       "max_density_variation"};
   for (const GateSpec& g : c.gates) columns.push_back("p_" + g.name + "_Pa");
@@ -31,8 +34,8 @@ std::vector<std::string> timeseries_columns(const Case& c) {
   return columns;
 }
 
-std::vector<double> timeseries_row(const FlowDiagnostics& d, long long steps) {
-  std::vector<double> row = {d.time, d.filled_fraction, d.front_xmin, d.front_xmax,
+std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fraction, long long steps) {
+  std::vector<double> row = {d.time, d.filled_fraction, mean_fraction, d.front_xmin, d.front_xmax,
                              d.front_ymin, d.front_ymax, d.max_density_variation};
   row.insert(row.end(), d.gate_pressures.begin(), d.gate_pressures.end());
   for (double v : {d.injected_volume, d.vented_volume, static_cast<double>(d.resin_particles),
@@ -55,9 +58,17 @@ class RunRecorder {
     max_gate_pressure_.assign(c.gates.size(), -1e300);
   }
 
+  // Called after every step: accumulates the time integral of the filled fraction for the next row.
+  void integrate(double fraction, double dt) {
+    fraction_integral_ += fraction * dt;
+    integrated_time_ += dt;
+  }
+
   void sample(const WcsphSolver& solver) {
     const FlowDiagnostics d = solver.diagnostics();
-    series_.append(timeseries_row(d, solver.steps()));
+    const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
+    fraction_integral_ = integrated_time_ = 0.0;
+    series_.append(timeseries_row(d, mean, solver.steps()));
     max_density_variation_ = std::max(max_density_variation_, d.max_density_variation);
     for (std::size_t g = 0; g < d.gate_pressures.size(); ++g)
       max_gate_pressure_[g] = std::max(max_gate_pressure_[g], d.gate_pressures[g]);
@@ -100,6 +111,7 @@ class RunRecorder {
   double max_density_variation_ = 0.0;
   std::vector<double> max_gate_pressure_;
   std::size_t particles_max_ = 0;
+  double fraction_integral_ = 0.0, integrated_time_ = 0.0;
 };
 
 nlohmann::json derived_json(const WcsphSolver& solver, double wall_s, double particle_steps) {
@@ -141,7 +153,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   std::vector<std::pair<double, double>> milestones;
   std::size_t next_milestone = 0;
   long long next_output = 1, next_snapshot = 1;
-  double previous_fraction = 0.0;
+  double previous_fraction = solver.filled_fraction();
   Particles last_good = solver.particles();
   double last_good_time = 0.0;
   long long last_good_steps = 0;
@@ -156,6 +168,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
     solver.step();
     const double t = solver.time();
     const double fraction = solver.filled_fraction();
+    recorder.integrate(0.5 * (fraction + previous_fraction), solver.time_step());
     // Times of crossing by linear interpolation within the step.
     auto crossing_time = [&](double target) {
       const double tau = (target - previous_fraction) / std::max(fraction - previous_fraction, 1e-300);

@@ -155,7 +155,7 @@ TEST_F(OutputContract, TimeseriesHasTheDocumentedColumns) {
   const Csv csv = read_csv(out() / "timeseries.csv");
   ASSERT_FALSE(csv.header.empty());
   EXPECT_EQ(csv.header.front(), "time_s");
-  for (const char* name : {"time_s", "filled_fraction", "front_xmin_m", "front_xmax_m", "front_ymin_m",
+  for (const char* name : {"time_s", "filled_fraction", "filled_fraction_mean", "front_xmin_m", "front_xmax_m", "front_ymin_m",
                            "front_ymax_m", "max_density_variation", "p_inlet_Pa"}) {
     EXPECT_NE(csv.column(name), csv.header.size()) << "no column " << name;
   }
