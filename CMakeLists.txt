@@ -38,6 +38,9 @@ file(GLOB LCMSPH_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lcmsph ${LCMSPH_APP_SOURCES})
 target_link_libraries(lcmsph PRIVATE lcmsph_core CLI11::CLI11)
 target_compile_options(lcmsph PRIVATE -Wall -Wextra -Wpedantic)
+# The figures are drawn by tools/lcmsph_plot.py with Debian's python3-matplotlib.
+set(LCMSPH_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python interpreter with matplotlib, for lcmsph plot")
+target_compile_definitions(lcmsph PRIVATE LCMSPH_PYTHON="${LCMSPH_PYTHON}")
 
 if(LCMSPH_BUILD_TESTS)
   enable_testing()

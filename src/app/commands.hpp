@@ -10,9 +10,22 @@ struct RunArguments {
   std::string out_dir;  // empty: runs/<case name>
   std::vector<std::string> overrides;
   int threads = 0;      // 0: OpenMP's default
+  bool plot = false;    // draw the figures (lcmsph plot) once the run has ended
+};
+
+struct CompareArguments {
+  std::vector<std::string> run_dirs;
+  std::string figure_dir;
+  std::string labels;   // comma-separated, one per run; empty: the directory names
+  double depth = 0.0;   // m; 0: the plotting tool's default
 };
 
 int run_command(const RunArguments& args);
+// Figures of one run into figure_dir (empty: OUT_DIR/figures), and overlays of several runs; both run
+// tools/lcmsph_plot.py with LCMSPH_PYTHON (default: the interpreter found at configure time).
+int plot_command(const std::string& out_dir, const std::string& figure_dir);
+int compare_command(const CompareArguments& args);
+int python_tool(const std::vector<std::string>& arguments);
 int check_command(const std::string& case_file, const std::vector<std::string>& overrides);
 
 }  // namespace lcmsph::app

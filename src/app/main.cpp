@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_option("--threads", run_args.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
+  run->add_flag("--plot", run_args.plot, "draw the figures into OUT_DIR/figures when the run ends");
 
   std::string check_case;
   std::vector<std::string> check_overrides;
@@ -25,6 +26,19 @@ int main(int argc, char** argv) {
   check->add_option("--set", check_overrides, "override a case value: KEY=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
+  std::string plot_dir, plot_figures;
+  CLI::App* plot = cli.add_subcommand("plot", "draw the figures of a run (PNG, into OUT_DIR/figures)");
+  plot->add_option("out_dir", plot_dir, "output directory of a run")->required();
+  plot->add_option("--out", plot_figures, "figure directory (default: OUT_DIR/figures)");
+
+  lcmsph::app::CompareArguments compare_args;
+  CLI::App* compare = cli.add_subcommand("compare", "overlay several runs: gate pressures, wetted fractions, fronts");
+  compare->add_option("run_dirs", compare_args.run_dirs, "output directories of runs")->required()->expected(2, 1000);
+  compare->add_option("--out", compare_args.figure_dir, "figure directory")->required();
+  compare->add_option("--labels", compare_args.labels, "comma-separated labels, one per run");
+  compare->add_option("--depth", compare_args.depth, "front depth below the first gate for the front shapes, m")
+      ->check(CLI::PositiveNumber);
 
   try {
     cli.parse(argc, argv);
@@ -39,5 +53,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return lcmsph::app::run_command(run_args);
   if (*check) return lcmsph::app::check_command(check_case, check_overrides);
+  if (*plot) return lcmsph::app::plot_command(plot_dir, plot_figures);
+  if (*compare) return lcmsph::app::compare_command(compare_args);
   return 2;
 }

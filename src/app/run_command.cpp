@@ -30,6 +30,11 @@ int run_command(const RunArguments& args) {
     options.interrupt = &interrupted;
     const RunOutcome outcome = run_simulation(*c, options);
     fmt::print("results: {}\n", std::filesystem::absolute(out).string());
+    if (args.plot && outcome.exit_code != 130) {
+      const int plotted = plot_command(out.string(), "");
+      if (plotted != 0) fmt::print(stderr, "error: the run ended but its figures could not be drawn\n");
+      if (outcome.exit_code == 0) return plotted;
+    }
     return outcome.exit_code;
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());

@@ -1,0 +1,277 @@
+"""The figures of one run: snapshots, wetted fraction, gate pressure, fill-time map.
+
+Each plot_* function writes one PNG and returns its path, or returns None and appends a line to
+`notes` when the run lacks what the figure needs.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from matplotlib.colors import ListedColormap, Normalize
+from matplotlib.cm import ScalarMappable
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
+
+from .drawing import CM, KPA, draw_mold, mold_aspect, mold_axes, plt, points_per_metre, save
+from .fill_map import NotALatticeError, dry_time, lattice_map
+from .run_data import RunData, SnapshotFrame
+from .vtp import RESIN, WALL
+
+DRY_COLOUR = "#ff69b4"
+WALL_PARTICLE_COLOUR = "#c8c8c8"
+SNAPSHOT_TARGETS = (1.0, 0.1, 0.5, 0.25, 0.75)  # of the last snapshot's filled fraction
+
+
+def fmt_time(t: float) -> str:
+    if not math.isfinite(t):
+        return "nan"
+    return f"{t:.2f}" if abs(t) >= 0.1 or t == 0 else f"{t:.3g}"
+
+
+def choose_snapshots(run: RunData, count: int = 5) -> list[tuple[SnapshotFrame, float]]:
+    """Up to `count` snapshots spread by filled fraction (about 10/25/50/75/100 % of the last
+    one's), as (frame, filled fraction) in time order. Snapshots with no resin are left out
+    unless there is nothing else."""
+    frames = run.snapshots()
+    if not frames:
+        return []
+    times = np.array([f.time if math.isfinite(f.time) else run.load_snapshot(f).time
+                      for f in frames])
+    frac = run.filled_fraction_at(times)
+    candidates = [k for k in range(len(frames)) if frac[k] > 0] or [len(frames) - 1]
+    final = max(frac[k] for k in candidates)
+    chosen: list[int] = []
+    for target in SNAPSHOT_TARGETS[:min(count, len(candidates))]:
+        free = [k for k in candidates if k not in chosen]
+        if target == 1.0:
+            best = max(free, key=lambda k: times[k])
+        else:
+            best = min(free, key=lambda k: (abs(frac[k] - target * final), times[k]))
+        chosen.append(best)
+    chosen.sort(key=lambda k: times[k])
+    return [(SnapshotFrame(frames[k].index, float(times[k]), frames[k].path), float(frac[k]))
+            for k in chosen]
+
+
+def _grid_shape(count: int, aspect: float) -> tuple[int, int]:
+    best = None
+    for ncols in range(1, count + 1):
+        nrows = math.ceil(count / ncols)
+        ratio = ncols * aspect / (nrows * 1.25)
+        score = abs(math.log(ratio / 1.5))
+        if best is None or score < best[0]:
+            best = (score, nrows, ncols)
+    return best[1], best[2]
+
+
+def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+    chosen = choose_snapshots(run)
+    if not chosen:
+        notes.append(f"no snapshots in {run.path} (no particles.pvd): skipped {path.name}")
+        return None
+    snaps = [(run.load_snapshot(f), frac) for f, frac in chosen]
+    pressures = np.concatenate([s["pressure"][s.of_kind(RESIN)] for s, _ in snaps]) * KPA \
+        if all("pressure" in s.arrays for s, _ in snaps) else np.array([])
+    pressures = pressures[np.isfinite(pressures)]
+    if pressures.size:
+        vmin = min(0.0, float(np.percentile(pressures, 0.5)))
+        vmax = float(np.percentile(pressures, 99.5))
+    else:
+        vmin, vmax = 0.0, 1.0
+    if vmax <= vmin:
+        vmax = vmin + 1.0
+    norm = Normalize(vmin, vmax)
+    cmap = plt.get_cmap("viridis")
+
+    aspect = mold_aspect(run.mold)
+    nrows, ncols = _grid_shape(len(snaps), aspect)
+    spare = nrows * ncols - len(snaps)
+    legend_row = spare == 0
+    panel_w = min(5.0, 11.0 / ncols)
+    fig_h = nrows * ((panel_w - 0.7) / aspect + 0.9) + 0.5 + (0.6 if legend_row else 0.0)
+    fig = plt.figure(figsize=(panel_w * ncols + 1.2, fig_h), layout="constrained")
+    heights = [1.0] * nrows + ([0.12 * nrows] if legend_row else [])
+    gs = fig.add_gridspec(len(heights), ncols, height_ratios=heights)
+    axes = [fig.add_subplot(gs[k // ncols, k % ncols]) for k in range(len(snaps))]
+    for ax, (snap, frac) in zip(axes, snaps):
+        mold_axes(ax, run.mold)
+        ax.set_title(f"t = {fmt_time(snap.time)} s, {100 * frac:.0f} % filled", fontsize=10)
+    handles = [Line2D([], [], ls="", marker="o", color=cmap(0.6), label="resin (colour: pressure)"),
+               Line2D([], [], ls="", marker="o", color=WALL_PARTICLE_COLOUR,
+                      label="wall particles")]
+    for ax in axes:
+        mold_handles = draw_mold(ax, run.mold)
+    handles += mold_handles
+    fig.colorbar(ScalarMappable(norm, cmap), ax=axes, label="resin pressure (kPa)",
+                 shrink=0.9 if nrows > 1 else 1.0)
+    if legend_row:
+        lax = fig.add_subplot(gs[nrows, :])
+    else:
+        lax = fig.add_subplot(gs[nrows - 1, ncols - spare:])
+    lax.axis("off")
+    lax.legend(handles=handles, loc="center", ncol=1 if not legend_row else len(handles),
+               frameon=False, fontsize=9)
+    fig.suptitle(f"{title}: resin distribution", fontsize=12)
+
+    fig.canvas.draw()  # lay out first, so that a dot can be one particle spacing wide
+    dx = run.spacing() or _median_spacing(snaps[0][0])
+    for ax, (snap, _) in zip(axes, snaps):
+        size = (0.95 * dx * points_per_metre(ax, fig)) ** 2
+        wall, resin = snap.of_kind(WALL), snap.of_kind(RESIN)
+        ax.scatter(snap.x[wall] * CM, snap.y[wall] * CM, s=size, c=WALL_PARTICLE_COLOUR,
+                   marker="o", linewidths=0, zorder=1)
+        colours = ({"c": snap["pressure"][resin] * KPA, "cmap": cmap, "norm": norm}
+                   if "pressure" in snap.arrays else {"color": cmap(0.6)})
+        ax.scatter(snap.x[resin] * CM, snap.y[resin] * CM, s=size, marker="o", linewidths=0,
+                   zorder=2, **colours)
+    return save(fig, path)
+
+
+def _median_spacing(snap) -> float:
+    xs = np.unique(np.round(snap.x, 12))
+    d = np.diff(xs)
+    return float(np.median(d[d > 0])) if d.size else 1e-3
+
+
+def plot_wetted_fraction(run: RunData, path: Path, title: str, notes: list[str]) -> Path:
+    t, f = run.time, run.filled_fraction
+    fig, ax = plt.subplots(figsize=(7.0, 4.5), layout="constrained")
+    ax.plot(t, 100 * f, color="#1f77b4", lw=1.8, label="SPH filled fraction")
+    t_lb = run.fill_time_lower_bound()
+    tmax = float(np.nanmax(t)) if np.isfinite(t).any() else 1.0
+    if t_lb:
+        tl = np.linspace(0.0, tmax, 200)
+        ax.plot(tl, 100 * np.minimum(tl / t_lb, 1.0), color="black", lw=1.0, ls="--",
+                label=f"U w / A slope (A / U w = {fmt_time(t_lb)} s)")
+    else:
+        notes.append(f"{run.path}: no fill_time_lower_bound_s and no gate velocities: "
+                     "analytic line left out")
+    t_vent = run.first_vent_contact_time()
+    if t_vent is not None:
+        ax.axvline(t_vent, color="#1f4fd6", ls="--", lw=1.0,
+                   label=f"first vent contact, t = {fmt_time(t_vent)} s")
+    marks = run.time_to_fraction()
+    for (k, v), marker in zip(marks.items(), "osD^vP*"):
+        ax.plot([v], [100 * k], ls="", marker=marker, ms=6, color="#d62728", zorder=5,
+                clip_on=False, label=f"{100 * k:g} % filled at t = {fmt_time(v)} s")
+    ax.set_xlim(0, tmax)
+    top = [float(np.nanmax(100 * f, initial=0.0))] + [100 * k for k in marks]
+    if t_lb:
+        top.append(100 * min(tmax / t_lb, 1.0))
+    ax.set_ylim(0, min(105.0, max(5.0, 1.12 * max(top))))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("filled fraction of the cavity (%)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=9)
+    status = run.summary.get("status")
+    ax.set_title(f"{title}: wetted fraction" + (f" (status: {status})" if status else ""))
+    return save(fig, path)
+
+
+def plot_gate_pressure(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+    gates = run.gate_pressures()
+    if not gates:
+        notes.append(f"{run.path}: no p_<gate>_Pa columns in timeseries.csv: skipped {path.name}")
+        return None
+    fig, ax = plt.subplots(figsize=(7.0, 4.5), layout="constrained")
+    for name, p in gates:
+        ax.plot(run.time, p * KPA, lw=1.6, label=name)
+    ax.set_xlim(0, float(np.nanmax(run.time)))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("gate pressure relative to ambient (kPa)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=9, title="gate", title_fontsize=9)
+    ax.set_title(f"{title}: gate pressure")
+    return save(fig, path)
+
+
+def contour_levels(tmax: float, nbins: int = 8) -> np.ndarray:
+    """Regular fill-time contour levels in (0, tmax), none hugging tmax (the last wetting)."""
+    levels = MaxNLocator(nbins=nbins, steps=[1, 2, 2.5, 5, 10]).tick_values(0.0, tmax)
+    step = levels[1] - levels[0] if levels.size > 1 else tmax
+    return levels[(levels > 0) & (levels < tmax - 0.25 * step)]
+
+
+def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+    nodes = run.fill_time
+    if nodes is None:
+        notes.append(f"no fill_time.csv in {run.path}: skipped {path.name}")
+        return None
+    if nodes.x.size == 0:
+        notes.append(f"{nodes.path} has no nodes: skipped {path.name}")
+        return None
+    aspect = mold_aspect(run.mold)
+    width = 8.0 if aspect >= 1 else 6.0
+    fig, ax = plt.subplots(figsize=(width, (width - 1.7) / aspect + 1.7), layout="constrained")
+    mold_axes(ax, run.mold)
+    wet = nodes.wetted
+    tmax = float(np.max(nodes.t[wet])) if wet.any() else 1.0
+    norm = Normalize(0.0, tmax if tmax > 0 else 1.0)
+    levels = contour_levels(tmax) if wet.any() else np.array([])
+    try:
+        lm = lattice_map(nodes.x, nodes.y, nodes.t, run.spacing())
+        xe, ye = lm.edges()
+        mesh = ax.pcolormesh(xe * CM, ye * CM, np.ma.masked_invalid(lm.t), cmap="viridis",
+                             norm=norm, shading="flat", zorder=0)
+        if lm.dry.any():
+            ax.pcolormesh(xe * CM, ye * CM, np.ma.masked_where(~lm.dry, lm.dry.astype(float)),
+                          cmap=ListedColormap([DRY_COLOUR]), shading="flat", zorder=0)
+        if levels.size:
+            closed = lm.with_dry_as(dry_time(lm, run.final_time())).t
+            cs = ax.contour(lm.xc * CM, lm.yc * CM, np.ma.masked_invalid(closed), levels=levels,
+                            colors="white", linewidths=0.8, zorder=2)
+            ax.clabel(cs, fmt=lambda v: f"{v:g} s", fontsize=7, inline=True)
+    except NotALatticeError as e:
+        notes.append(f"{nodes.path}: {e}; drawn on a triangulation instead")
+        mesh = _triangulated_map(ax, run, nodes, norm, levels)
+    fig.colorbar(mesh, cax=ax.inset_axes([1.03, 0.0, 0.025, 1.0]), label="fill time (s)")
+    handles = draw_mold(ax, run.mold)
+    n_dry = int((~wet).sum())
+    end_text = f" by t = {fmt_time(run.final_time())} s"
+    if n_dry:
+        filled = run.summary.get("status") == "filled"
+        handles.append(Patch(color=DRY_COLOUR, label="never wetted (dry spot)" if filled
+                             else f"not wetted{end_text} (end of run)"))
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2),
+              ncol=min(len(handles), 4), frameon=False, fontsize=9)
+    ax.set_title(f"{title}: fill time\n{n_dry} of {nodes.x.size} nodes never wetted{end_text}",
+                 fontsize=11)
+    return save(fig, path)
+
+
+def _triangulated_map(ax, run, nodes, norm, levels):
+    """Fallback for nodes off a lattice: a Delaunay triangulation without long triangles."""
+    from matplotlib.tri import Triangulation
+    x, y = nodes.x * CM, nodes.y * CM
+    tri = Triangulation(x, y)
+    dx = (run.spacing() or 1e-3) * CM
+    pts = np.column_stack([x, y])[tri.triangles]
+    edges = np.linalg.norm(pts - np.roll(pts, 1, axis=1), axis=2).max(axis=1)
+    wet = nodes.wetted
+    tri.set_mask((edges > 1.5 * math.sqrt(2) * dx) | ~wet[tri.triangles].all(axis=1))
+    t = np.where(wet, nodes.t, 0.0)
+    mesh = ax.tripcolor(tri, t, cmap="viridis", norm=norm, shading="gouraud", zorder=0)
+    if levels.size:
+        cs = ax.tricontour(tri, t, levels=levels, colors="white", linewidths=0.8, zorder=2)
+        ax.clabel(cs, fmt=lambda v: f"{v:g} s", fontsize=7, inline=True)
+    ax.scatter(x[~wet], y[~wet], s=10, c=DRY_COLOUR, linewidths=0, zorder=1)
+    return mesh
+
+
+def plot_run(run: RunData, fig_dir: Path, title: str | None = None) -> tuple[list[Path], list[str]]:
+    """Every single-run figure into fig_dir. Returns (files written, notes)."""
+    title = title or run.name
+    notes: list[str] = []
+    written = []
+    for name, fn in (("snapshots.png", plot_snapshots), ("wetted_fraction.png",
+                                                          plot_wetted_fraction),
+                     ("gate_pressure.png", plot_gate_pressure),
+                     ("fill_time_map.png", plot_fill_time_map)):
+        out = fn(run, fig_dir / name, title, notes)
+        if out is not None:
+            written.append(out)
+    return written, notes

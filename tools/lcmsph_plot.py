@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Figures from lcmsph run directories.
+
+    lcmsph_plot.py plot OUT_DIR [--out FIG_DIR] [--title TEXT]
+    lcmsph_plot.py compare RUN_DIR RUN_DIR... --out FIG_DIR [--labels A,B,C] [--depth METRES]
+
+`plot` writes snapshots.png, wetted_fraction.png, gate_pressure.png and fill_time_map.png
+(default FIG_DIR: OUT_DIR/figures). `compare` writes gate_pressure_compare.png,
+wetted_fraction_compare.png, front_shapes_compare.png and compare.json, and prints the front
+numbers. One `wrote PATH` line per file on stdout; notes about skipped figures on stderr. Bad input
+gives one `lcmsph plot: error: ...` line on stderr and exit status 2.
+
+Needs Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+PREFIX = "lcmsph plot"
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        sys.stderr.write(f"{PREFIX}: error: {message}\n")
+        sys.exit(2)
+
+
+def fail(message: str) -> None:
+    sys.stderr.write(f"{PREFIX}: error: {message}\n")
+    sys.exit(2)
+
+
+def parse_args(argv):
+    parser = Parser(prog="lcmsph_plot.py", description="PNG figures from lcmsph run directories.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{plot,compare}")
+    p = sub.add_parser("plot", help="figures of one run")
+    p.add_argument("run_dir", metavar="OUT_DIR", help="output directory of `lcmsph run`")
+    p.add_argument("--out", metavar="FIG_DIR", help="where to write (default OUT_DIR/figures)")
+    p.add_argument("--title", help="name of the case in the titles (default: the directory name)")
+    c = sub.add_parser("compare", help="overlay several runs")
+    c.add_argument("run_dirs", metavar="RUN_DIR", nargs="+", help="output directories")
+    c.add_argument("--out", metavar="FIG_DIR", required=True, help="where to write")
+    c.add_argument("--labels", help="comma-separated labels, one per run (default: dir names)")
+    c.add_argument("--depth", type=float, metavar="METRES",
+                   help="front comparison depth below the first gate, m (default: 60 %% of the "
+                        "gate-to-wall distance, or what every run reaches)")
+    return parser.parse_args(argv)
+
+
+def report(written, notes) -> None:
+    for n in notes:
+        sys.stderr.write(f"{PREFIX}: note: {n}\n")
+    for path in written:
+        print(f"wrote {path}")
+
+
+def main(argv=None) -> int:
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    from lcmsph_figures.run_data import RunDataError, load_run
+
+    try:
+        if args.command == "plot":
+            from lcmsph_figures.figures import plot_run
+            run = load_run(args.run_dir)
+            fig_dir = Path(args.out) if args.out else run.path / "figures"
+            written, notes = plot_run(run, fig_dir, args.title)
+            report(written, run.notes + notes)
+        else:
+            from lcmsph_figures.compare import compare_runs, default_labels
+            runs = [load_run(d) for d in args.run_dirs]
+            if args.labels is not None:
+                labels = [s.strip() for s in args.labels.split(",")]
+                if len(labels) != len(runs) or not all(labels):
+                    fail(f"--labels has {len(labels)} labels for {len(runs)} runs")
+            else:
+                labels = default_labels(runs)
+            if args.depth is not None and not args.depth > 0:
+                fail(f"--depth must be a positive length in metres, not {args.depth:g}")
+            written, notes, lines, _ = compare_runs(runs, labels, Path(args.out), args.depth)
+            report(written, [n for r in runs for n in r.notes] + notes)
+            for line in lines:
+                print(line)
+    except RunDataError as e:
+        fail(str(e))
+    except OSError as e:
+        where = f" {e.filename}" if e.filename else ""
+        fail(f"cannot write{where}: {e.strerror or e}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
