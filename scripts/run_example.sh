@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Builds lcmsph (Release, in build/) and runs the paper's 1D validation at 0.1 m/s,
-# examples/validation/strip_1d_u01.toml, into runs/strip_1d_u01.
+# Builds lcmsph (Release, in build/) and runs the paper's single-gate case (case 1, section 6.1),
+# examples/paper/case1_single_gate.toml, for its first 1.2 s (half filled, just before resin reaches a
+# vent; about two minutes on 2 cores) into runs/case1_single_gate, and draws its figures.
+# The whole fill (about 4 s simulated, 20 minutes) is the same command without the --set.
 # Usage: bash scripts/run_example.sh   (from anywhere; installs missing Debian packages first)
 set -euo pipefail
 
@@ -13,13 +15,15 @@ cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j 2 --target lcmsph
 
 cd "$root"
-out="runs/strip_1d_u01"
+out="runs/case1_single_gate"
 status=0
-build/lcmsph run examples/validation/strip_1d_u01.toml --out "$out" || status=$?
+build/lcmsph run examples/paper/case1_single_gate.toml --out "$out" --set simulation.end_time=1.2 --plot || status=$?
 echo
 echo "results in $root/$out:"
-echo "  timeseries.csv   front position, filled fraction, inlet pressure per output interval"
-echo "  summary.json     status, fill time, steps, time step, sound speed, max gate pressure"
+echo "  figures/         snapshots, wetted fraction, gate pressure and fill-time map (PNG)"
+echo "  timeseries.csv   filled fraction, front extent, gate pressure per output interval"
+echo "  fill_time.csv    time at which each lattice node of the mold was first wetted"
+echo "  summary.json     status, fill times, steps, time step, sound speed, max gate pressure"
 echo "  case.toml        the case as run"
 echo "  particles.pvd    open in ParaView (snapshots in particles/*.vtp)"
 exit "$status"
