@@ -432,8 +432,9 @@ TEST(DerivedParameters, SoundSpeedTimeStepAndGroupsOfTheStrip) {
   EXPECT_NEAR(d.model.gradient_correction * d.gradient_moment, 1.0, 1e-15);
 }
 
-TEST(DerivedParameters, SoundSpeedCoversALargeCapillaryPressure) {
-  const Case c = load_case(strip_case_path(), {"capillary.pressure=-1e7"});
+// capillary.method = "csf": the resin is in tension by |p_c|, which c_s must keep within zeta.
+TEST(DerivedParameters, SoundSpeedCoversALargeCapillaryPressureWithTheCsfMethod) {
+  const Case c = load_case(strip_case_path(), {"capillary.pressure=-1e7", "capillary.method=\"csf\""});
   const Mold mold(c.mold, c.gates, c.vents);
   const DerivedParameters d = derive_parameters(c, mold);
   EXPECT_EQ(d.model.capillary_pressure, -1e7);
@@ -446,6 +447,21 @@ TEST(DerivedParameters, SoundSpeedCoversALargeCapillaryPressure) {
   // The tension |p_c| stays within zeta of the rest density.
   EXPECT_LE(std::abs(rho0 - density_from_pressure(-1e7, rho0, d.model.sound_speed)) / rho0, zeta * (1 + 1e-12));
   EXPECT_LE(d.time_step, 0.25 * h / (cs + U) * (1 + 1e-12));
+  EXPECT_EQ(d.model.pressure_datum, 0.0);
+}
+
+// The default background method measures the solver's pressure from p_c: no capillary tension, so the
+// sound speed and the time step are those without capillary pressure, and no CSF jump is left.
+TEST(DerivedParameters, BackgroundMethodMeasuresPressureFromTheCapillaryPressure) {
+  const Case dry = load_case(strip_case_path(), {});
+  const Case wet = load_case(strip_case_path(), {"capillary.pressure=-1e7"});
+  const Mold mold(dry.mold, dry.gates, dry.vents);
+  const DerivedParameters d0 = derive_parameters(dry, mold), d1 = derive_parameters(wet, mold);
+  EXPECT_EQ(d1.model.capillary_pressure, -1e7);
+  EXPECT_EQ(d1.model.pressure_datum, -1e7);
+  EXPECT_EQ(d1.model.capillary_jump(), 0.0);
+  EXPECT_EQ(d1.model.sound_speed, d0.model.sound_speed);
+  EXPECT_EQ(d1.time_step, d0.time_step);
 }
 
 // ---------------------------------------------------------------------------------------------------
