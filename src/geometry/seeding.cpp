@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 #include "geometry/polygon.hpp"
 
@@ -66,11 +67,100 @@ bool is_wall_node(const Mold& mold, Vec2 p, double band, CircleWalls circles) {
   return near_straight_boundary(mold, p, band);
 }
 
+// ---- lattice phase -----------------------------------------------------------------------------
+
+// Phases (coordinate mod dx, in units of dx) are snapped to a grid of kPhaseSteps steps and held as
+// integers in [0, kPhaseSteps), so that rounding noise cannot decide a tie.
+constexpr long long kPhaseSteps = 1'000'000'000;
+
+long long snapped_phase(double coordinate, double reference, double dx) {
+  const double t = (coordinate - reference) / dx;
+  return std::llround((t - std::floor(t)) * static_cast<double>(kPhaseSteps)) % kPhaseSteps;
+}
+
+// The phases of the axis-parallel boundary lines, one list per axis: x of vertical edges, y of
+// horizontal edges (outline and polygon holes), and for axis-parallel gates and vents also their end
+// points on the axis along them (where the wall band stops). Slanted edges add nothing.
+struct PhaseCollector {
+  Vec2 reference;
+  double dx;
+  std::vector<long long> x, y;
+
+  void add_x(double c) { x.push_back(snapped_phase(c, reference.x, dx)); }
+  void add_y(double c) { y.push_back(snapped_phase(c, reference.y, dx)); }
+  void add_segment(Vec2 a, Vec2 b, bool with_ends) {
+    const double tolerance = 1e-9 * dx;
+    const bool same_x = std::abs(a.x - b.x) <= tolerance, same_y = std::abs(a.y - b.y) <= tolerance;
+    if (same_x && !same_y) {  // vertical
+      add_x(a.x), add_x(b.x);
+      if (with_ends) add_y(a.y), add_y(b.y);
+    } else if (same_y && !same_x) {  // horizontal
+      add_y(a.y), add_y(b.y);
+      if (with_ends) add_x(a.x), add_x(b.x);
+    }
+  }
+  void add_polygon(const Polygon& polygon) {
+    for (std::size_t e = 0; e < polygon.points.size(); ++e) {
+      add_segment(edge_start(polygon, e), edge_end(polygon, e), false);
+    }
+  }
+};
+
+PhaseCollector boundary_phases(const Mold& mold, double dx) {
+  PhaseCollector phases{mold.lower(), dx, {}, {}};
+  phases.add_polygon(mold.outline());
+  for (const Polygon& hole : mold.polygon_holes()) phases.add_polygon(hole);
+  for (const Opening& o : mold.gates()) phases.add_segment(o.from, o.to, true);
+  for (const Opening& o : mold.vents()) phases.add_segment(o.from, o.to, true);
+  return phases;
+}
+
+// The node phase (in units of dx, in [0, 1)) in the middle of the largest gap between the given
+// line phases, going round the circle [0, 1). Equal gaps: the one whose middle is nearest 0.5 (the
+// phase of a lattice with nodes half a spacing from the reference), then the lowest middle. No
+// lines: 0.5.
+double node_phase_in_largest_gap(std::vector<long long> phases) {
+  if (phases.empty()) return 0.5;
+  std::sort(phases.begin(), phases.end());
+  phases.erase(std::unique(phases.begin(), phases.end()), phases.end());
+  // Middles in half steps (units of 1 / (2 kPhaseSteps)), so that they are exact integers.
+  const long long turn = 2 * kPhaseSteps, half_turn = kPhaseSteps;
+  auto rank = [&](long long width, long long middle) {
+    return std::tuple{width, -std::llabs(middle - half_turn), -middle};
+  };
+  long long best_width = -1, best_middle = 0;
+  for (std::size_t k = 0; k < phases.size(); ++k) {
+    const long long start = phases[k];
+    const long long end = k + 1 < phases.size() ? phases[k + 1] : phases.front() + kPhaseSteps;
+    const long long width = end - start, middle = (start + end) % turn;
+    if (rank(width, middle) > rank(best_width, best_middle)) best_width = width, best_middle = middle;
+  }
+  return static_cast<double>(best_middle) / static_cast<double>(turn);
+}
+
+// Origin offset in [0, dx) from the lower corner that puts the nodes at the given phase.
+double origin_offset(double node_phase, double dx) {
+  const double offset = node_phase - 0.5;
+  return (offset < 0.0 ? offset + 1.0 : offset) * dx;
+}
+
+// ---- circle rings --------------------------------------------------------------------------------
+
+// About one point per spacing of arc, but no two closer than dx / 2 (a chord 2 r sin(pi / n)).
+long ring_point_count(double radius, double dx) {
+  long n = std::max(1L, std::lround(2.0 * std::numbers::pi * radius / dx));
+  while (n > 1 && 2.0 * radius * std::sin(std::numbers::pi / static_cast<double>(n)) < 0.5 * dx) --n;
+  return n;
+}
+
 }  // namespace
 
 Lattice make_lattice(const Mold& mold, double spacing) {
   if (!(spacing > 0.0)) throw std::invalid_argument("lattice spacing must be positive");
-  return {mold.lower(), spacing};
+  const PhaseCollector phases = boundary_phases(mold, spacing);
+  const Vec2 offset{origin_offset(node_phase_in_largest_gap(phases.x), spacing),
+                    origin_offset(node_phase_in_largest_gap(phases.y), spacing)};
+  return {mold.lower() + offset, spacing};
 }
 
 std::vector<Vec2> seed_cavity_nodes(const Mold& mold, const Lattice& lattice) {
@@ -110,7 +200,7 @@ std::vector<Vec2> circle_ring_particles(const Circle& hole, double dx, int layer
   for (int k = 0; k < layers; ++k) {
     const double radius = hole.radius - (k + 0.5) * dx;
     if (radius <= 0.0) break;
-    const long n = std::max(1L, std::lround(2.0 * std::numbers::pi * radius / dx));
+    const long n = ring_point_count(radius, dx);
     if (n == 1) {
       points.push_back(hole.centre);
       continue;

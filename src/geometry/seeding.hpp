@@ -9,15 +9,28 @@
 namespace lcmsph {
 
 // node(i, j) = origin + ((i + 0.5) dx, (j + 0.5) dx) for any integers i, j (negative ones lie left
-// of / below the origin). With origin = the outline's lower corner, an axis-aligned rectangle has
-// its edges exactly half a spacing from the nearest nodes.
+// of / below the origin). Everything seeded on a lattice (resin, walls, the air lattice, the
+// fill-time map) takes it from make_lattice(), so that they all share one set of nodes.
 struct Lattice {
   Vec2 origin;
   double spacing = 0.0;
   Vec2 node(int i, int j) const { return origin + spacing * Vec2{i + 0.5, j + 0.5}; }
 };
 
-// Throws std::invalid_argument unless spacing > 0.
+// The lattice of spacing dx whose nodes keep as far as possible from the axis-parallel boundary
+// lines, so that no node sits on an edge (where inside/outside would be decided by rounding).
+// Per axis: the lines are x of vertical edges and y of horizontal edges of the outline and the
+// polygon holes, plus, for axis-parallel gates and vents, their end points on the axis along them
+// (where the walls stop). Their phases (coordinate - lower corner, mod dx) are snapped to a grid of
+// 1e-9 dx, so rounding noise cannot matter; the nodes go in the middle of the largest gap between
+// the phases, going round [0, dx). Of equal gaps the one whose middle is nearest dx/2 wins, then the
+// lower middle. No axis-parallel lines on an axis: nodes at phase dx/2. origin = lower corner +
+// offset, offset in [0, dx) per axis. Slanted edges and circles do not take part.
+// Consequences: an outline and holes whose axis-parallel edges all lie on multiples of dx from the
+// lower corner (e.g. an axis-aligned rectangle of whole spacings) give origin = lower corner exactly,
+// nodes half a spacing from every edge; the comb of case 2 (edges on whole and half millimetres,
+// dx = 1 mm) gets nodes a quarter spacing from every vertical edge (x phase 0.25 dx), the best
+// possible. Throws std::invalid_argument unless spacing > 0.
 Lattice make_lattice(const Mold& mold, double spacing);
 
 // All lattice nodes inside the cavity, row by row from the bottom (used for the wetted-area map and
@@ -40,8 +53,10 @@ std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, 
 
 // Wall particles inside a circle hole on rings of radius r_k = radius - (k + 0.5) dx, k = 0..layers-1
 // (rings with r_k <= 0 are skipped), each with n_k = max(1, round(2 pi r_k / dx)) evenly spaced
-// points (a ring of one point is put at the centre); odd rings are turned by half a step so that
-// neighbouring rings interleave.
+// points, one fewer while two neighbours would be closer than dx / 2 (only for r_k < dx / 4, where
+// n_k = 2 becomes 1); a ring of one point is put at the centre. Odd rings are turned by half a
+// step so that neighbouring rings interleave. So ring points are at least dx / 2 apart (rings are
+// dx apart radially), and at least dx / 2 from any point outside the circle.
 std::vector<Vec2> circle_ring_particles(const Circle& hole, double dx, int layers);
 
 // One row of gate buffer particles on the gate line: from + (k + 0.5) * row_spacing * tangent,

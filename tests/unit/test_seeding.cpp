@@ -39,6 +39,62 @@ TEST(SeedingLattice, NodesSitHalfASpacingFromTheLowerCorner) {
   EXPECT_THROW(make_lattice(mold, 0.0), std::invalid_argument);
 }
 
+// Phase of the nodes along x relative to the lower corner, in spacings, in [0, 1).
+double node_phase_x(const Lattice& lattice, double lower_x) {
+  const double t = (lattice.node(0, 0).x - lower_x) / lattice.spacing;
+  return t - std::floor(t);
+}
+
+TEST(SeedingLattice, NodesGoInTheMiddleOfTheLargestGapBetweenEdges) {
+  // Vertical edges at 0 and 10.3 mm: phases 0 and 0.3, largest gap 0.3..1, nodes at 0.65.
+  MoldGeometry g;
+  g.outline = rectangle({0, 0}, {10.3 * mm, 7 * mm});
+  const Mold mold(g, {}, {});
+  const Lattice lattice = make_lattice(mold, 1 * mm);
+  EXPECT_NEAR(lattice.node(0, 0).x, 0.65 * mm, 1e-15);
+  EXPECT_NEAR(lattice.node(0, 0).y, 0.5 * mm, 1e-15);  // y edges on whole spacings: as before
+  const auto nodes = seed_cavity_nodes(mold, lattice);
+  EXPECT_EQ(nodes.size(), 10u * 7u);
+  for (const Vec2 p : nodes) {
+    EXPECT_GE(p.x, 0.65 * mm - 1e-12);
+    EXPECT_LE(p.x, 10.3 * mm - 0.65 * mm + 1e-12);
+  }
+}
+
+TEST(SeedingLattice, EqualGapsAreBrokenTheSameWayWhateverTheRounding) {
+  // Edges on whole and half spacings (like the comb): two gaps of dx/2, middles at 0.25 and 0.75,
+  // equally near 0.5; the lower one wins. Coordinates with rounding noise of either sign (and a
+  // lower corner that is not a multiple of dx) must not change that.
+  for (const double noise : {0.0, 1e-16, -1e-16, 3e-15, -3e-15}) {
+    for (const double x0 : {0.0, 0.1, -0.0173}) {
+      MoldGeometry g;
+      g.outline = rectangle({x0, 0.0}, {x0 + 0.0175 + noise, 0.01});
+      const Mold mold(g, {}, {});
+      const Lattice lattice = make_lattice(mold, 1 * mm);
+      EXPECT_NEAR(node_phase_x(lattice, x0), 0.25, 1e-9) << "noise " << noise << ", x0 " << x0;
+      EXPECT_GE(lattice.origin.x, x0);
+      EXPECT_LT(lattice.origin.x, x0 + 1 * mm);
+      // 17.5 spacings wide: nodes at 0.25, 1.25, ..., 17.25 spacings, 18 columns, none on an edge.
+      EXPECT_EQ(seed_cavity_nodes(mold, lattice).size(), 18u * 10u) << "noise " << noise << ", x0 " << x0;
+    }
+  }
+}
+
+TEST(SeedingLattice, GateEndsCountAndSlantedEdgesDoNot) {
+  // A gate from 3.05 to 5.05 cm on the top edge: its ends (phase 0.5) join the edges (phase 0).
+  const Mold gated(rectangle_geometry(), {{"in", kLo + Vec2{2.05 * cm, 3 * cm}, kLo + Vec2{4.05 * cm, 3 * cm}, 0.01}}, {});
+  EXPECT_NEAR(node_phase_x(make_lattice(gated, 1 * mm), kLo.x), 0.25, 1e-9);
+  EXPECT_NEAR(make_lattice(gated, 1 * mm).origin.y, kLo.y, 1e-15);
+  // A triangle with one horizontal edge: y follows that edge, x has no vertical edge and keeps the
+  // default (nodes half a spacing from the lower corner).
+  MoldGeometry g;
+  g.outline.points = {{0.0, 0.0003}, {0.0203, 0.0003}, {0.0071, 0.0157}};
+  const Mold triangle(g, {}, {});
+  const Lattice lattice = make_lattice(triangle, 1 * mm);
+  EXPECT_DOUBLE_EQ(lattice.origin.x, 0.0);
+  EXPECT_NEAR(lattice.origin.y, 0.0003, 1e-15);
+}
+
 TEST(SeedingCavity, RectangleHasExactly80By30Nodes) {
   const Mold mold(rectangle_geometry(), {}, {});
   const auto nodes = seed_cavity_nodes(mold, make_lattice(mold, 1 * mm));
@@ -211,6 +267,19 @@ TEST(SeedingWalls, SmallCircleRingsStopAtTheCentre) {
   const auto rings = circle_ring_particles({{0, 0}, 1.2 * mm}, 1 * mm, 4);
   // r = 0.7 mm -> 4 points; r = -0.3 mm: no more rings.
   EXPECT_EQ(rings.size(), 4u);
+}
+
+TEST(SeedingWalls, RingPointsAreNeverCloserThanHalfASpacing) {
+  // Ring radius 0.245 dx: round(2 pi r / dx) = 2 points, 0.49 dx apart, so one point at the centre.
+  const Circle hole{{0.3 * mm, -0.2 * mm}, 1.745 * mm};
+  const auto rings = circle_ring_particles(hole, 1 * mm, 2);
+  ASSERT_EQ(rings.size(), 8u + 1u);  // r = 1.245 mm: 8 points; r = 0.245 mm: the centre
+  EXPECT_NEAR(norm(rings.back() - hole.centre), 0.0, 1e-15);
+  for (std::size_t a = 0; a < rings.size(); ++a) {
+    for (std::size_t b = a + 1; b < rings.size(); ++b) EXPECT_GE(norm(rings[a] - rings[b]), 0.5 * mm);
+  }
+  // Radius 0.26 dx keeps its 2 points (0.52 dx apart).
+  EXPECT_EQ(circle_ring_particles({{0, 0}, 0.76 * mm}, 1 * mm, 1).size(), 2u);
 }
 
 TEST(SeedingGate, RowSpacingAndPositions) {
