@@ -10,13 +10,13 @@
 namespace lcmsph {
 
 GateInflow::GateInflow(const std::vector<Opening>& gates, const std::vector<double>& velocities,
-                       double spacing, int layers)
-    : spacing_(spacing), layers_(layers) {
+                       const Lattice& lattice, int layers)
+    : lattice_(lattice), spacing_(lattice.spacing), layers_(layers) {
   for (std::size_t g = 0; g < gates.size(); ++g) {
     GateBuffer buffer;
     buffer.opening = gates[g];
     buffer.velocity = velocities[g];
-    GateRow row = gate_row(gates[g], spacing);
+    GateRow row = gate_row(gates[g], lattice_);
     buffer.row_spacing = row.row_spacing;
     buffer.line_points = std::move(row.points);
     gates_.push_back(std::move(buffer));
@@ -28,7 +28,7 @@ void GateInflow::seed(Particles& P, double rest_density) const {
     const GateBuffer& b = gates_[g];
     const Vec2 v = b.velocity * b.opening.inward_normal;
     const double mass = rest_density * particle_volume(g);
-    for (const Vec2& x : seed_gate_buffer(b.opening, spacing_, layers_))
+    for (const Vec2& x : seed_gate_buffer(b.opening, lattice_, layers_))
       P.push_back(x.x, x.y, v.x, v.y, rest_density, mass, ParticleKind::inlet, static_cast<std::int32_t>(g));
   }
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/mold.hpp"
+#include "geometry/seeding.hpp"
 #include "physics/flow_fields.hpp"
 #include "physics/model_parameters.hpp"
 #include "sph/kernel.hpp"
@@ -33,7 +34,8 @@ struct Conversion {
 
 class GateInflow {
  public:
-  GateInflow(const std::vector<Opening>& gates, const std::vector<double>& velocities, double spacing,
+  // The buffer's columns are put on the particle lattice where the gate allows (gate_row(gate, lattice)).
+  GateInflow(const std::vector<Opening>& gates, const std::vector<double>& velocities, const Lattice& lattice,
              int layers);
 
   // Places the initial buffer rows at depths (l + 1/2) dx behind each gate line.
@@ -53,6 +55,7 @@ class GateInflow {
 
  private:
   std::vector<GateBuffer> gates_;
+  Lattice lattice_;
   double spacing_;
   int layers_;
 };

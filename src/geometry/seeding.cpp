@@ -226,8 +226,30 @@ GateRow gate_row(const Opening& gate, double dx) {
   return row;
 }
 
-std::vector<Vec2> seed_gate_buffer(const Opening& gate, double dx, int layers) {
-  const GateRow row = gate_row(gate, dx);
+GateRow gate_row(const Opening& gate, const Lattice& lattice) {
+  const double dx = lattice.spacing;
+  const bool along_x = std::abs(gate.tangent.y) < 1e-12, along_y = std::abs(gate.tangent.x) < 1e-12;
+  if (!along_x && !along_y) return gate_row(gate, dx);
+  // Coordinates along the gate axis: the gate spans [lo, hi], nodes sit at origin + (i + 0.5) dx.
+  const double from = along_x ? gate.from.x : gate.from.y, to = along_x ? gate.to.x : gate.to.y;
+  const double lo = std::min(from, to), hi = std::max(from, to), origin = along_x ? lattice.origin.x : lattice.origin.y;
+  const double tolerance = 1e-9 * dx;
+  const long first = static_cast<long>(std::ceil((lo + tolerance - origin) / dx - 0.5));
+  const long last = static_cast<long>(std::floor((hi - tolerance - origin) / dx - 0.5));
+  if (last < first) return gate_row(gate, dx);
+  GateRow row;
+  row.row_spacing = gate.width / static_cast<double>(last - first + 1);
+  for (long i = first; i <= last; ++i) {
+    const double c = origin + (static_cast<double>(i) + 0.5) * dx;
+    row.points.push_back(along_x ? Vec2{c, gate.from.y} : Vec2{gate.from.x, c});
+  }
+  if (from > to) std::reverse(row.points.begin(), row.points.end());  // from -> to, as gate_row(gate, dx)
+  return row;
+}
+
+namespace {
+
+std::vector<Vec2> buffer_rows(const Opening& gate, const GateRow& row, double dx, int layers) {
   std::vector<Vec2> points;
   points.reserve(row.points.size() * static_cast<std::size_t>(std::max(layers, 0)));
   for (int l = 0; l < layers; ++l) {
@@ -235,6 +257,16 @@ std::vector<Vec2> seed_gate_buffer(const Opening& gate, double dx, int layers) {
     for (const Vec2 p : row.points) points.push_back(p + offset);
   }
   return points;
+}
+
+}  // namespace
+
+std::vector<Vec2> seed_gate_buffer(const Opening& gate, double dx, int layers) {
+  return buffer_rows(gate, gate_row(gate, dx), dx, layers);
+}
+
+std::vector<Vec2> seed_gate_buffer(const Opening& gate, const Lattice& lattice, int layers) {
+  return buffer_rows(gate, gate_row(gate, lattice), lattice.spacing, layers);
 }
 
 }  // namespace lcmsph

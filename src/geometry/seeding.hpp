@@ -68,8 +68,18 @@ struct GateRow {
 };
 GateRow gate_row(const Opening& gate, double dx);
 
+// The row on the particle lattice where it can be: for a gate along x or y, one point per lattice
+// column (or row) whose node lies strictly inside the gate segment, at that node's coordinate along
+// the gate, with row_spacing = width / count so that the row still carries the volume flux U w.
+// Then the buffer's columns continue the wall lattice on either side of the gate (a gate whose ends
+// are not at node positions would otherwise put its last column 0.25 dx from a wall node on one side
+// and 1.25 dx on the other, as on the comb mold). Slanted gates, or gates with no node inside, fall
+// back to gate_row(gate, lattice.spacing).
+GateRow gate_row(const Opening& gate, const Lattice& lattice);
+
 // The full inflow buffer of one gate: `layers` rows at depths (l + 0.5) dx, l = 0..layers-1,
 // behind the gate line, row by row starting nearest the gate.
 std::vector<Vec2> seed_gate_buffer(const Opening& gate, double dx, int layers);
+std::vector<Vec2> seed_gate_buffer(const Opening& gate, const Lattice& lattice, int layers);  // rows of gate_row(gate, lattice)
 
 }  // namespace lcmsph

@@ -54,9 +54,9 @@ WcsphSolver::WcsphSolver(const Case& c)
 
   std::vector<double> velocities;
   for (const GateSpec& g : c.gates) velocities.push_back(g.velocity);
-  inflow_ = std::make_unique<GateInflow>(mold_.gates(), velocities, dx, derived_.inlet_layers);
-
   const Lattice lattice = make_lattice(mold_, dx);
+  inflow_ = std::make_unique<GateInflow>(mold_.gates(), velocities, lattice, derived_.inlet_layers);
+
   const std::vector<Vec2> walls = seed_wall_particles(mold_, lattice, derived_.wall_layers);
   wall_normals_ = wall_normals(mold_, walls);
   for (const Vec2& w : walls)

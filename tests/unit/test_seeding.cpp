@@ -305,5 +305,34 @@ TEST(SeedingGate, RowSpacingAndPositions) {
   EXPECT_NEAR(buffer[1].x, -1.5 * mm, 1e-15);
 }
 
+// A gate whose ends are not at node positions (the comb: lattice nodes a quarter spacing off the
+// edges) gets its columns on the lattice, one per node inside the gate, carrying the width between them.
+TEST(SeedingGate, RowOnTheLatticeFollowsTheWallColumns) {
+  Opening gate;
+  gate.from = {4.5 * cm, 6 * cm};  // right to left along the top edge, inward normal down
+  gate.to = {3.5 * cm, 6 * cm};
+  gate.width = 1 * cm;
+  gate.tangent = {-1, 0};
+  gate.inward_normal = {0, -1};
+  const Lattice lattice{{0.75 * mm, 0.0}, 1 * mm};  // nodes at x = (i + 0.25) mm
+  const GateRow row = gate_row(gate, lattice);
+  ASSERT_EQ(row.points.size(), 10u);
+  EXPECT_NEAR(row.row_spacing, 1 * mm, 1e-15);
+  for (std::size_t k = 0; k < row.points.size(); ++k) {
+    EXPECT_NEAR(row.points[k].x, 44.25 * mm - static_cast<double>(k) * mm, 1e-12);  // from -> to
+    EXPECT_NEAR(row.points[k].y, 6 * cm, 1e-15);
+  }
+  // On a lattice whose nodes sit half a spacing inside the gate ends it is the uniform row.
+  const GateRow centred = gate_row(gate, Lattice{{0.0, 0.0}, 1 * mm});
+  const GateRow uniform = gate_row(gate, 1 * mm);
+  ASSERT_EQ(centred.points.size(), uniform.points.size());
+  for (std::size_t k = 0; k < uniform.points.size(); ++k) EXPECT_NEAR(norm(centred.points[k] - uniform.points[k]), 0.0, 1e-12);
+  // A slanted gate keeps the uniform row.
+  gate.to = {3.5 * cm, 5 * cm};
+  gate.width = std::sqrt(2.0) * cm;
+  gate.tangent = {-std::sqrt(0.5), -std::sqrt(0.5)};
+  EXPECT_EQ(gate_row(gate, lattice).points.size(), gate_row(gate, 1 * mm).points.size());
+}
+
 }  // namespace
 }  // namespace lcmsph
