@@ -139,7 +139,9 @@ def front_comparison(runs: list[RunData], labels: list[str], depth: float | None
                 closed = lm.with_dry_as(dry_time(lm, run.final_time()))
                 t_star = time_at_depth(closed, ref.mold, gate, d)
                 if math.isfinite(t_star):
-                    u, prof = front_profile(closed, ref.mold, gate, t_star)
+                    # the first run's u samples for all, so that runs at other spacings compare
+                    u, prof = front_profile(closed, ref.mold, gate, t_star,
+                                            None if ref_profile is None else ref_profile["u_m"])
                     entry["t_star_s"] = t_star
                     entry["profile"] = {"u_m": u, "depth_m": prof}
                     entry["front_width_m"] = profile_width(u, prof)

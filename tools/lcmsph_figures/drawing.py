@@ -65,6 +65,23 @@ def mold_aspect(mold: Mold) -> float:
     return (xmax - xmin) / max(ymax - ymin, 1e-12 * (xmax - xmin))
 
 
+def legend_columns(labels: list[str], width_in: float, fontsize: float = 9.0) -> int:
+    """The most columns a legend of these labels can have and still fit in width_in inches
+    (matplotlib fills the columns top to bottom first; text width estimated from its length)."""
+    if not labels:
+        return 1
+    widths = [0.55 * fontsize / 72.0 * len(text) + 0.6 for text in labels]
+    for ncol in range(len(labels), 0, -1):
+        # as matplotlib splits the entries: the first `large` columns hold one entry more
+        rows, large = divmod(len(labels), ncol)
+        sizes = [rows + 1] * large + [rows] * (ncol - large)
+        starts = [sum(sizes[:k]) for k in range(ncol)]
+        total = sum(max(widths[a:a + n]) for a, n in zip(starts, sizes) if n)
+        if total <= width_in:
+            return ncol
+    return 1
+
+
 def save(fig, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=DPI)

@@ -7,6 +7,7 @@ Each plot_* function writes one PNG and returns its path, or returns None and ap
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -16,7 +17,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
-from .drawing import CM, KPA, draw_mold, mold_aspect, mold_axes, plt, points_per_metre, save
+from .drawing import (CM, KPA, draw_mold, legend_columns, mold_aspect, mold_axes, plt,
+                      points_per_metre, save)
 from .fill_map import NotALatticeError, dry_time, lattice_map
 from .run_data import RunData, SnapshotFrame
 from .vtp import RESIN, WALL
@@ -57,15 +59,60 @@ def choose_snapshots(run: RunData, count: int = 5) -> list[tuple[SnapshotFrame, 
             for k in chosen]
 
 
-def _grid_shape(count: int, aspect: float) -> tuple[int, int]:
-    best = None
-    for ncols in range(1, count + 1):
-        nrows = math.ceil(count / ncols)
-        ratio = ncols * aspect / (nrows * 1.25)
-        score = abs(math.log(ratio / 1.5))
-        if best is None or score < best[0]:
-            best = (score, nrows, ncols)
-    return best[1], best[2]
+MAX_SNAPSHOT_COLUMNS = 2
+
+
+@dataclass
+class SnapshotLayout:
+    """Where the panels of a snapshot figure go, in inches (figure size) and figure fractions."""
+
+    size: tuple[float, float]
+    panels: list[list[float]]  # [left, bottom, width, height] per panel, figure fractions
+    colorbar: list[float]
+    legend_y: float  # figure fraction of the legend's centre
+    legend_columns: int
+
+
+def snapshot_layout(count: int, aspect: float, legend_labels: list[str]) -> SnapshotLayout:
+    """A grid of up to MAX_SNAPSHOT_COLUMNS columns of equal-aspect panels (aspect: width over
+    height of a panel's data box), a colour bar on the right and the legend below, placed by
+    hand so that no count from 1 to 6 can collapse an axes. A short last row is centred."""
+    count = max(1, count)
+    ncols = min(MAX_SNAPSHOT_COLUMNS, count)
+    nrows = math.ceil(count / ncols)
+    panel_w = 6.4 if ncols == 1 else 4.6
+    panel_h = panel_w / aspect
+    tallest = 4.2 if nrows > 1 else 5.5
+    if panel_h > tallest:  # a tall mold: narrower panels
+        panel_h, panel_w = tallest, tallest * aspect
+    left, gap_x, right = 0.75, 0.8, 1.25
+    top, title_h, below_h = 0.55, 0.32, 0.55  # suptitle; panel title; x tick labels and label
+    width = left + ncols * panel_w + (ncols - 1) * gap_x + right
+    ncol = legend_columns(legend_labels, width - 0.4)
+    legend_h = 0.25 * math.ceil(max(1, len(legend_labels)) / ncol) + 0.3
+    height = top + nrows * (title_h + panel_h + below_h) + legend_h
+    panels = []
+    for k in range(count):
+        row, col = divmod(k, ncols)
+        in_row = min(ncols, count - row * ncols)
+        shift = 0.5 * (ncols - in_row) * (panel_w + gap_x)
+        x = left + shift + col * (panel_w + gap_x)
+        y_top = top + row * (title_h + panel_h + below_h) + title_h
+        panels.append([x / width, 1.0 - (y_top + panel_h) / height, panel_w / width,
+                       panel_h / height])
+    grid_right = left + ncols * panel_w + (ncols - 1) * gap_x
+    y_first = top + title_h
+    y_last = top + (nrows - 1) * (title_h + panel_h + below_h) + title_h + panel_h
+    colorbar = [(grid_right + 0.25) / width, 1.0 - y_last / height, 0.18 / width,
+                (y_last - y_first) / height]
+    return SnapshotLayout((width, height), panels, colorbar, 0.5 * legend_h / height, ncol)
+
+
+def _padded_aspect(run: RunData, margin: float = 0.04) -> float:
+    """Width over height of the data box mold_axes draws (the mold plus its margin)."""
+    xmin, xmax, ymin, ymax = run.mold.bbox()
+    pad = margin * max(xmax - xmin, ymax - ymin)
+    return (xmax - xmin + 2 * pad) / (ymax - ymin + 2 * pad)
 
 
 def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
@@ -87,35 +134,25 @@ def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Pa
     norm = Normalize(vmin, vmax)
     cmap = plt.get_cmap("viridis")
 
-    aspect = mold_aspect(run.mold)
-    nrows, ncols = _grid_shape(len(snaps), aspect)
-    spare = nrows * ncols - len(snaps)
-    legend_row = spare == 0
-    panel_w = min(5.0, 11.0 / ncols)
-    fig_h = nrows * ((panel_w - 0.7) / aspect + 0.9) + 0.5 + (0.6 if legend_row else 0.0)
-    fig = plt.figure(figsize=(panel_w * ncols + 1.2, fig_h), layout="constrained")
-    heights = [1.0] * nrows + ([0.12 * nrows] if legend_row else [])
-    gs = fig.add_gridspec(len(heights), ncols, height_ratios=heights)
-    axes = [fig.add_subplot(gs[k // ncols, k % ncols]) for k in range(len(snaps))]
-    for ax, (snap, frac) in zip(axes, snaps):
-        mold_axes(ax, run.mold)
-        ax.set_title(f"t = {fmt_time(snap.time)} s, {100 * frac:.0f} % filled", fontsize=10)
     handles = [Line2D([], [], ls="", marker="o", color=cmap(0.6), label="resin (colour: pressure)"),
                Line2D([], [], ls="", marker="o", color=WALL_PARTICLE_COLOUR,
                       label="wall particles")]
-    for ax in axes:
-        mold_handles = draw_mold(ax, run.mold)
-    handles += mold_handles
-    fig.colorbar(ScalarMappable(norm, cmap), ax=axes, label="resin pressure (kPa)",
-                 shrink=0.9 if nrows > 1 else 1.0)
-    if legend_row:
-        lax = fig.add_subplot(gs[nrows, :])
-    else:
-        lax = fig.add_subplot(gs[nrows - 1, ncols - spare:])
-    lax.axis("off")
-    lax.legend(handles=handles, loc="center", ncol=1 if not legend_row else len(handles),
-               frameon=False, fontsize=9)
-    fig.suptitle(f"{title}: resin distribution", fontsize=12)
+    fig = plt.figure()
+    handles += draw_mold(fig.add_axes([0, 0, 1, 1]), run.mold)  # for the legend's entries
+    fig.clear()
+    layout = snapshot_layout(len(snaps), _padded_aspect(run), [h.get_label() for h in handles])
+    fig.set_size_inches(*layout.size)
+    axes = [fig.add_axes(rect) for rect in layout.panels]
+    for ax, (snap, frac) in zip(axes, snaps):
+        mold_axes(ax, run.mold)
+        draw_mold(ax, run.mold)
+        ax.set_title(f"t = {fmt_time(snap.time)} s, {100 * frac:.0f} % filled", fontsize=10)
+    fig.colorbar(ScalarMappable(norm, cmap), cax=fig.add_axes(layout.colorbar),
+                 label="resin pressure (kPa)")
+    fig.legend(handles=handles, loc="center", bbox_to_anchor=(0.5, layout.legend_y),
+               ncol=layout.legend_columns, frameon=False, fontsize=9)
+    fig.suptitle(f"{title}: resin distribution", fontsize=12,
+                 y=1.0 - 0.3 / layout.size[1], va="center")
 
     fig.canvas.draw()  # lay out first, so that a dot can be one particle spacing wide
     dx = run.spacing() or _median_spacing(snaps[0][0])
@@ -236,8 +273,14 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
         filled = run.summary.get("status") == "filled"
         handles.append(Patch(color=DRY_COLOUR, label="never wetted (dry spot)" if filled
                              else f"not wetted{end_text} (end of run)"))
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2),
-              ncol=min(len(handles), 4), frameon=False, fontsize=9)
+    # The legend goes below the axes, in a band the layout keeps free for it.
+    ncol = legend_columns([h.get_label() for h in handles], width - 0.6)
+    band = 0.25 * math.ceil(len(handles) / ncol) + 0.2  # inches
+    fig.set_size_inches(width, fig.get_figheight() + band)
+    fig.get_layout_engine().set(rect=(0.0, band / fig.get_figheight(), 1.0,
+                                      1.0 - band / fig.get_figheight()))
+    fig.legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=ncol,
+               frameon=False, fontsize=9)
     ax.set_title(f"{title}: fill time\n{n_dry} of {nodes.x.size} nodes never wetted{end_text}",
                  fontsize=11)
     return save(fig, path)
