@@ -215,15 +215,17 @@ def differences(rows: dict, details: dict) -> list[str]:
                "nodes a quarter spacing off every vertical edge (the branch edges lie at half spacings), "
                "which is not mirror-symmetric about x = 4 cm: the left and right branches fill slightly "
                "differently.")
-    out.append("- **The particles do not stay on a lattice.** In this Darcy-dominated flow the drag removes "
-               "the inertia that would push particles apart, and the resin particles cluster: in case1_u005 "
-               "at 1 s the median distance to the nearest neighbour is 0.75 dx and 15 % of the particles "
-               "have a neighbour closer than dx/2 (with Wendland C2 on the comb 7-11 %). That disorder is "
-               "what makes the particle pressures noisy (an RMS scatter of about half the field's RMS about "
-               "a smooth radial Darcy profile) and what fails the pointwise resolution check, while the "
-               "gate pressure (a mean over the gate) and the wetted area agree within 2 %. Particle "
-               "shifting (sph.shifting) regularises the particles but let the front run 1-3 % ahead on the "
-               "1D strip, so it is off; the Darcy-limit solver of issue 4 is planned with shifting built in.")
+    out.append("- **The particle pressures are noisy.** Their RMS scatter about a smooth radial Darcy "
+               "profile is about half the field's RMS (5.6 kPa against 12.3 kPa in case1_u005 at 1 s), "
+               "which is what fails the pointwise resolution check, while the gate pressure (a mean over "
+               "the gate) and the wetted area agree within 2 %. Two sources: the weakly compressible "
+               "pressure follows each particle's density, so density fluctuations of a few 0.01 % "
+               "(acoustic, and from particle disorder) are kPa of pressure; and the particles cluster in "
+               "this drag-dominated flow (median nearest-neighbour distance 0.75 dx, 15 % of them closer "
+               "than dx/2; with Wendland C2 on the comb 7-11 %). Particle shifting (sph.shifting = 2, "
+               "measured on the same case to 1 s) cuts the close pairs to 4.6 % but the scatter only to "
+               "5.1 kPa, so most of the noise is the density's; the Darcy-limit solver planned in issue 4, "
+               "which has no artificial compressibility, is the answer to it.")
     fails = [c for section in rows.values() for c in section if c.result == FAIL]
     for c in fails:
         out.append(f"- **Check failed: {c.name}**: {c.value} (expected {c.expected}). "
