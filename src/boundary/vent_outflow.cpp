@@ -54,6 +54,7 @@ std::size_t remove_leaked_resin(Particles& P, const Mold& mold, double tolerance
     for (const Opening& vent : mold.vents()) next_to_vent = next_to_vent || beyond_vent(x, vent, tolerance);
     if (next_to_vent) continue;
     gone[i] = 1;
+    totals.last_leak = x;
     ++count;
   }
   if (count == 0) return 0;

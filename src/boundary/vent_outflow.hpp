@@ -14,6 +14,7 @@ struct OutflowTotals {
   std::size_t vented_particles = 0;
   double vented_volume = 0.0;   // m^2 (per unit depth): sum of m/rho of the resin that left
   std::size_t leaked_particles = 0;  // resin found outside the cavity away from any vent: must stay 0
+  Vec2 last_leak{0.0, 0.0};          // where the last one was found, for the warning
 };
 
 // Removes resin beyond a vent line (within the vent's extent, widened by half a spacing at each end).

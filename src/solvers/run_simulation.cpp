@@ -69,6 +69,12 @@ class RunRecorder {
     const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
     fraction_integral_ = integrated_time_ = 0.0;
     series_.append(timeseries_row(d, mean, solver.steps()));
+    if (d.leaked_particles > leaked_reported_) {
+      fmt::print(stderr, "warning: t = {:.4g} s: {} resin particle(s) found outside the cavity away from any "
+                 "opening and removed (the last at x = {:.5g} m, y = {:.5g} m); the walls did not hold there\n",
+                 d.time, d.leaked_particles - leaked_reported_, d.last_leak.x, d.last_leak.y);
+      leaked_reported_ = d.leaked_particles;
+    }
     max_density_variation_ = std::max(max_density_variation_, d.max_density_variation);
     for (std::size_t g = 0; g < d.gate_pressures.size(); ++g)
       max_gate_pressure_[g] = std::max(max_gate_pressure_[g], d.gate_pressures[g]);
@@ -112,6 +118,7 @@ class RunRecorder {
   std::vector<double> max_gate_pressure_;
   std::size_t particles_max_ = 0;
   double fraction_integral_ = 0.0, integrated_time_ = 0.0;
+  std::size_t leaked_reported_ = 0;
 };
 
 nlohmann::json derived_json(const WcsphSolver& solver, double wall_s, double particle_steps) {

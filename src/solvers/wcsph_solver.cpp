@@ -222,6 +222,7 @@ FlowDiagnostics WcsphSolver::diagnostics() const {
   d.vented_volume = outflow_.vented_volume;
   d.total_particles = P.size();
   d.leaked_particles = outflow_.leaked_particles;
+  d.last_leak = outflow_.last_leak;
   return d;
 }
 

@@ -32,6 +32,7 @@ struct FlowDiagnostics {
   double injected_volume = 0.0;        // m^2: sum of m/rho of the particles that crossed a gate line
   double vented_volume = 0.0;
   std::size_t resin_particles = 0, total_particles = 0, leaked_particles = 0;
+  Vec2 last_leak{0.0, 0.0};          // where the last leaked particle was found
 };
 
 class WcsphSolver {
