@@ -11,7 +11,7 @@ namespace lcmsph {
 
 GateInflow::GateInflow(const std::vector<Opening>& gates, const std::vector<double>& velocities,
                        const Lattice& lattice, int layers)
-    : lattice_(lattice), spacing_(lattice.spacing), layers_(layers) {
+    : lattice_(lattice), layers_(layers) {
   for (std::size_t g = 0; g < gates.size(); ++g) {
     GateBuffer buffer;
     buffer.opening = gates[g];
@@ -42,7 +42,7 @@ Conversion GateInflow::convert_and_refill(Particles& P, double rest_density) con
     const Vec2 x{P.x[i], P.y[i]};
     if (dot(x - b.opening.from, b.opening.inward_normal) < 0.0) continue;
     P.kind[i] = ParticleKind::resin;  // keeps its velocity U n, density and mass
-    const Vec2 back = x - (layers_ * spacing_) * b.opening.inward_normal;
+    const Vec2 back = x - (layers_ * lattice_.spacing) * b.opening.inward_normal;
     const Vec2 v = b.velocity * b.opening.inward_normal;
     P.push_back(back.x, back.y, v.x, v.y, rest_density, rest_density * particle_volume(P.tag[i]),
                 ParticleKind::inlet, P.tag[i]);

@@ -51,12 +51,11 @@ class GateInflow {
 
   const std::vector<GateBuffer>& gates() const { return gates_; }
   double volume_rate() const;  // sum over gates of U w: the rate at which the wetted area grows
-  double particle_volume(std::size_t gate) const { return gates_[gate].row_spacing * spacing_; }
+  double particle_volume(std::size_t gate) const { return gates_[gate].row_spacing * lattice_.spacing; }
 
  private:
   std::vector<GateBuffer> gates_;
   Lattice lattice_;
-  double spacing_;
   int layers_;
 };
 
