@@ -1,10 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Independent references the tests compare against (e.g. the finite-volume Darcy fill oracle).
+file(GLOB TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS support/*.cpp)
+add_library(lcmsph_test_support STATIC ${TEST_SUPPORT_SOURCES})
+target_include_directories(lcmsph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(lcmsph_test_support PUBLIC lcmsph_core)
+target_compile_options(lcmsph_test_support PRIVATE -Wall -Wextra -Wpedantic)
+
 # Fast unit tests: one gtest binary, one file per unit under test.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(lcmsph_unit_tests ${UNIT_TEST_SOURCES})
-target_link_libraries(lcmsph_unit_tests PRIVATE lcmsph_core GTest::gtest_main)
+target_link_libraries(lcmsph_unit_tests PRIVATE lcmsph_core lcmsph_test_support GTest::gtest_main)
 gtest_discover_tests(lcmsph_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line tests: run the real `lcmsph` binary on case files (bad input, outputs).
@@ -21,7 +28,7 @@ gtest_discover_tests(lcmsph_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
 # Validation against analytic solutions (paper section 5.1): slower, whole simulations.
 file(GLOB VALIDATION_TEST_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_executable(lcmsph_validation_tests ${VALIDATION_TEST_SOURCES})
-target_link_libraries(lcmsph_validation_tests PRIVATE lcmsph_core GTest::gtest_main)
+target_link_libraries(lcmsph_validation_tests PRIVATE lcmsph_core lcmsph_test_support GTest::gtest_main)
 target_compile_definitions(lcmsph_validation_tests PRIVATE
   LCMSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 gtest_discover_tests(lcmsph_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 1800)
