@@ -21,6 +21,15 @@ const Vec2 kDirections[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 // centre (at the shared face when f = 0, at the far face when f = 1): the face conductance K / mu over
 // that distance, so the front pressure sits where the front is, not at the front cell's centre.
 double front_conductance(double G, double fill) { return G / (0.5 + fill); }
+
+// Gate flux per gate face for the constant-velocity gates: eps U w shared by the gate's faces, so the
+// injected volume is exact whatever the faces' number.
+std::vector<double> gate_face_flux(const Mold& mold, const DarcyFillSettings& s, const std::vector<int>& faces) {
+  std::vector<double> flux(mold.gates().size(), 0.0);
+  for (std::size_t g = 0; g < flux.size(); ++g)
+    if (!s.pressure_driven[g] && faces[g] > 0) flux[g] = s.porosity * s.gate_values[g] * mold.gates()[g].width / faces[g];
+  return flux;
+}
 }  // namespace
 
 DarcyFillOracle::DarcyFillOracle(const Mold& mold, DarcyFillSettings settings)
@@ -51,6 +60,10 @@ DarcyFillOracle::DarcyFillOracle(const Mold& mold, DarcyFillSettings settings)
   }
   fill_.assign(centres_.size(), 0.0);
   fill_time_.assign(centres_.size(), std::numeric_limits<double>::quiet_NaN());
+  gate_faces_.assign(mold.gates().size(), 0);
+  for (const Face& f : openings_)
+    if (f.opening >= 0) ++gate_faces_[static_cast<std::size_t>(f.opening)];
+  gate_face_flux_ = gate_face_flux(mold, settings_, gate_faces_);
   pressure_.assign(centres_.size(), settings_.front_pressure);
   state_.gate_pressures.assign(mold.gates().size(), 0.0);
   update_gate_pressures();
@@ -64,14 +77,6 @@ void DarcyFillOracle::run_until(double time) {
   while (state_.time < time * (1 - 1e-12) && !full()) step(time - state_.time);
 }
 
-// Gate flux per gate face for the constant-velocity gates: eps U w shared by the gate's faces, so the
-// injected volume is exact whatever the faces' number.
-static std::vector<double> gate_face_flux(const Mold& mold, const DarcyFillSettings& s, const std::vector<int>& faces) {
-  std::vector<double> flux(mold.gates().size(), 0.0);
-  for (std::size_t g = 0; g < flux.size(); ++g)
-    if (!s.pressure_driven[g] && faces[g] > 0) flux[g] = s.porosity * s.gate_values[g] * mold.gates()[g].width / faces[g];
-  return flux;
-}
 
 void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
   const double G = settings_.permeability / settings_.viscosity, p_front = settings_.front_pressure;
@@ -81,10 +86,6 @@ void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
     if (fill_[c] >= kFull) unknown[c] = n++;
   std::fill(pressure_.begin(), pressure_.end(), p_front);
   if (n == 0) return;
-  std::vector<int> faces(mold_.gates().size(), 0);
-  for (const Face& f : openings_)
-    if (f.opening >= 0) ++faces[static_cast<std::size_t>(f.opening)];
-  const std::vector<double> q = gate_face_flux(mold_, settings_, faces);
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
   for (std::size_t c = 0; c < centres_.size(); ++c) {
@@ -106,7 +107,7 @@ void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
     const int row = unknown[f.cell];
     if (row < 0) continue;
     if (f.opening >= 0 && !settings_.pressure_driven[f.opening]) {
-      rhs[row] += q[f.opening];
+      rhs[row] += gate_face_flux_[f.opening];
     } else {  // p given on the face, half a cell from the centre
       const double p = f.opening >= 0 ? settings_.gate_values[f.opening] : 0.0;
       entries.emplace_back(row, row, 2 * G);
@@ -124,10 +125,6 @@ void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
 
 double DarcyFillOracle::rates(const std::vector<double>& front_fill, std::vector<double>& inflow) const {
   const double G = settings_.permeability / settings_.viscosity, p_front = settings_.front_pressure;
-  std::vector<int> faces(mold_.gates().size(), 0);
-  for (const Face& f : openings_)
-    if (f.opening >= 0) ++faces[static_cast<std::size_t>(f.opening)];
-  const std::vector<double> q = gate_face_flux(mold_, settings_, faces);
   inflow.assign(centres_.size(), 0.0);
   for (std::size_t c = 0; c < centres_.size(); ++c) {
     if (fill_[c] < kFull) continue;
@@ -145,7 +142,7 @@ double DarcyFillOracle::rates(const std::vector<double>& front_fill, std::vector
     const auto g = static_cast<std::size_t>(f.opening);
     if (is_full) continue;
     if (settings_.pressure_driven[g]) inflow[f.cell] += std::max(0.0, 2 * G * (settings_.gate_values[g] - p_front));
-    else inflow[f.cell] += q[g];
+    else inflow[f.cell] += gate_face_flux_[g];
   }
   return vent_rate;
 }
@@ -193,18 +190,14 @@ void DarcyFillOracle::step(double max_dt) {
 
 void DarcyFillOracle::update_gate_pressures() {
   const double G = settings_.permeability / settings_.viscosity;
-  std::vector<int> faces(mold_.gates().size(), 0);
-  for (const Face& f : openings_)
-    if (f.opening >= 0) ++faces[static_cast<std::size_t>(f.opening)];
-  const std::vector<double> q = gate_face_flux(mold_, settings_, faces);
   std::vector<double> sum(mold_.gates().size(), 0.0);
   for (const Face& f : openings_) {
     if (f.opening < 0) continue;
     const auto g = static_cast<std::size_t>(f.opening);
     // a constant-rate gate: the face's flux carried over the half cell to the gate line
-    sum[g] += settings_.pressure_driven[g] ? settings_.gate_values[g] : pressure_[f.cell] + q[g] / (2 * G);
+    sum[g] += settings_.pressure_driven[g] ? settings_.gate_values[g] : pressure_[f.cell] + gate_face_flux_[g] / (2 * G);
   }
-  for (std::size_t g = 0; g < sum.size(); ++g) state_.gate_pressures[g] = faces[g] > 0 ? sum[g] / faces[g] : 0.0;
+  for (std::size_t g = 0; g < sum.size(); ++g) state_.gate_pressures[g] = gate_faces_[g] > 0 ? sum[g] / gate_faces_[g] : 0.0;
 }
 
 }  // namespace lcmsph::oracle

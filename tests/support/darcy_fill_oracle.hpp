@@ -72,6 +72,8 @@ class DarcyFillOracle {
   std::vector<Vec2> centres_;
   std::vector<std::array<int, 4>> neighbours_;  // -1: wall or opening
   std::vector<Face> openings_;
+  std::vector<int> gate_faces_;          // per gate: its cell faces
+  std::vector<double> gate_face_flux_;   // per gate: the Darcy flux through each face (constant rate)
   std::vector<double> fill_, fill_time_, pressure_;
   DarcyFillState state_;
 };
