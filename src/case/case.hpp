@@ -69,6 +69,7 @@ struct Polygon {
 struct Circle {
   Vec2 centre;
   double radius = 0.0;
+  std::string name;                        // optional; a gate names the hole it runs round by it
 };
 
 struct MoldGeometry {
@@ -77,15 +78,34 @@ struct MoldGeometry {
   std::vector<Circle> circle_holes;
 };
 
+// How a gate drives the resin: a constant interstitial velocity U normal to the gate (the paper's; the
+// resin flow rate is eps U w), or a constant pressure relative to ambient (the usual industrial mode).
+enum class GateDrive { velocity, pressure };
+
 struct GateSpec {
   std::string name;
-  Vec2 from, to;
+  Vec2 from, to;                           // a segment of the outline (when hole < 0)
+  int hole = -1;                           // >= 0: the whole boundary of circle hole `hole` (index into
+                                           // MoldGeometry::circle_holes), a central injection port
+  GateDrive drive = GateDrive::velocity;
   double velocity = 0.0;                   // m/s, interstitial velocity normal to the gate, into the mold
+  double pressure = 0.0;                   // Pa relative to ambient, for drive == pressure
 };
 
 struct VentSpec {
   std::string name;
   Vec2 from, to;
+};
+
+// The Darcy-projection solver (simulation.solver = "darcy"): one pressure solve per step.
+enum class LinearSolverKind { automatic, cg, amg };  // automatic: CG below ~20,000 unknowns, else AMG
+
+struct DarcySettings {
+  double courant = 0.25;                   // C of dt = C h / |v|max
+  LinearSolverKind linear_solver = LinearSolverKind::automatic;
+  double tolerance = 1e-8;                 // relative residual of the pressure solve
+  double shifting = 0.5;                   // A of the particle shifting; 0: off
+  std::optional<double> max_time_step;     // s; none: only the Courant limit
 };
 
 struct OutputSettings {
@@ -101,6 +121,7 @@ struct Case {
   PreformProperties preform;
   CapillarySettings capillary;
   SphSettings sph;
+  DarcySettings darcy;
   MoldGeometry mold;
   std::vector<GateSpec> gates;
   std::vector<VentSpec> vents;

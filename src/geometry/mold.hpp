@@ -10,12 +10,19 @@
 
 namespace lcmsph {
 
-struct Opening {            // a gate or a vent: a segment on the cavity boundary
+struct Opening {            // a gate or a vent: a segment on the cavity boundary, or a gate round a hole
   std::string name;
   Vec2 from, to;
   Vec2 tangent;             // unit, from -> to
   Vec2 inward_normal;       // unit, pointing into the cavity
-  double width = 0.0;       // |to - from|
+  double width = 0.0;       // |to - from|; for a hole gate the circumference 2 pi r
+  // Gates only: >= 0 when the gate is the whole boundary of circle hole `circle_hole` (a central
+  // injection port). Then centre and radius describe it and from/to/tangent/inward_normal are unused
+  // (the inward normal at a boundary point q is (q - centre) / radius).
+  int circle_hole = -1;
+  Vec2 centre{0.0, 0.0};
+  double radius = 0.0;
+  bool is_circle() const { return circle_hole >= 0; }
 };
 
 class Mold {                // immutable after construction
