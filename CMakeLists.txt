@@ -34,6 +34,26 @@ target_link_libraries(lcmsph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 fmt::
   nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(lcmsph_core PUBLIC LCMSPH_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 
+# Optional: hypre's BoomerAMG for large pressure systems (Debian's libhypre-dev, built on Open MPI).
+# Without it lcmsph still builds, with CG only (amg_available() is false).
+option(LCMSPH_WITH_HYPRE "Use hypre's AMG linear solver when hypre and MPI are found" ON)
+if(LCMSPH_WITH_HYPRE)
+  find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+  find_library(HYPRE_LIBRARY HYPRE)
+  if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY)
+    enable_language(C)  # FindMPI's C component needs the C compiler
+    find_package(MPI COMPONENTS C)
+  endif()
+  if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPI_C_FOUND)
+    message(STATUS "hypre: ${HYPRE_LIBRARY} (AMG linear solver on)")
+    target_include_directories(lcmsph_core PRIVATE ${HYPRE_INCLUDE_DIR})
+    target_link_libraries(lcmsph_core PRIVATE ${HYPRE_LIBRARY} MPI::MPI_C)
+    target_compile_definitions(lcmsph_core PRIVATE LCMSPH_HAVE_HYPRE)
+  else()
+    message(STATUS "hypre or MPI not found: AMG linear solver off (install libhypre-dev for it)")
+  endif()
+endif()
+
 file(GLOB LCMSPH_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lcmsph ${LCMSPH_APP_SOURCES})
 target_link_libraries(lcmsph PRIVATE lcmsph_core CLI11::CLI11)

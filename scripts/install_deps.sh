@@ -8,6 +8,7 @@ LCMSPH_PACKAGES=(
   cmake g++
   libtoml11-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev
   libgtest-dev libbenchmark-dev
+  libhypre-dev
   python3-matplotlib python3-numpy
 )
 

@@ -1,0 +1,200 @@
+// hypre's PCG preconditioned by one BoomerAMG V-cycle, on one MPI rank (MPI_COMM_SELF): an O(n)
+// solver for the large pressure systems where CG's iteration count grows as sqrt(n).
+// Compiled to nothing unless CMake found hypre and MPI (LCMSPH_HAVE_HYPRE).
+#ifdef LCMSPH_HAVE_HYPRE
+
+// GCC 12 reports false -Wmaybe-uninitialized in its AVX-512 intrinsics (_mm512_undefined_pd, GCC bug
+// 105593) when Eigen is built with -march=native; fixed in GCC 13.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// hypre includes mpi.h; the MPI C++ bindings it would pull into C++ need libmpi_cxx, which we don't link.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <HYPRE.h>
+#include <HYPRE_krylov.h>
+#include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "solvers/linear_solver.hpp"
+
+namespace lcmsph {
+namespace {
+
+// Eigen's CSR arrays go to hypre without copying their indices and values.
+static_assert(std::is_same_v<HYPRE_Int, int> && std::is_same_v<HYPRE_BigInt, int>,
+              "hypre built with 64-bit indices: convert the column indices before HYPRE_IJMatrixSetValues");
+static_assert(std::is_same_v<HYPRE_Complex, double>, "hypre built without double precision");
+
+void finalize_mpi() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Finalize();
+}
+
+// Started without mpirun, Open MPI's MPI_Init takes ~0.6 s here: it forks a helper daemon and probes
+// UCX and every network transport. One process talking only to itself needs none of that; these
+// three bring it to ~0.1 s (measured, Open MPI 4.1.4). Values the user set win (overwrite = 0).
+void set_single_process_mpi_defaults() {
+  ::setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);  // no daemon: we never spawn processes
+  ::setenv("OMPI_MCA_pml", "ob1", 0);                   // skip UCX's start-up
+  ::setenv("OMPI_MCA_btl", "self", 0);                  // MPI_COMM_SELF is all hypre gets
+}
+
+// MPI and hypre, once per process, on first use: the simulator is sequential and only hypre needs MPI.
+// If the host program already initialised MPI, it also finalises it.
+void ensure_mpi_and_hypre() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    int initialized = 0;
+    MPI_Initialized(&initialized);
+    if (!initialized) {
+      // Under mpirun (which sets OMPI_COMM_WORLD_SIZE) the launcher's settings stand.
+      if (!std::getenv("OMPI_COMM_WORLD_SIZE")) set_single_process_mpi_defaults();
+      int provided = 0;
+      if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        throw std::runtime_error("amg linear solver: MPI_Init_thread failed");
+      std::atexit(finalize_mpi);
+    }
+    HYPRE_Init();
+    std::atexit([] { HYPRE_Finalize(); });  // atexit runs in reverse: before finalize_mpi
+  });
+}
+
+// Destroys each hypre object of one solve, whatever way the solve ends.
+struct HypreObjects {
+  HYPRE_IJMatrix A = nullptr;
+  HYPRE_IJVector b = nullptr, x = nullptr;
+  HYPRE_Solver pcg = nullptr, amg = nullptr;
+  HypreObjects() = default;
+  HypreObjects(const HypreObjects&) = delete;
+  HypreObjects& operator=(const HypreObjects&) = delete;
+  ~HypreObjects() {
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (x) HYPRE_IJVectorDestroy(x);
+    if (b) HYPRE_IJVectorDestroy(b);
+    if (A) HYPRE_IJMatrixDestroy(A);
+  }
+};
+
+HYPRE_IJVector make_vector(int n, const int* indices, const double* values) {
+  HYPRE_IJVector v = nullptr;
+  HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &v);
+  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(v);
+  HYPRE_IJVectorSetValues(v, n, indices, values);
+  HYPRE_IJVectorAssemble(v);
+  return v;
+}
+
+// BoomerAMG as a preconditioner for 2D Poisson-like SPD matrices: HMIS coarsening with ext+i
+// interpolation (truncated to 4 entries per row) keeps the coarse operators sparse; threshold 0.25 is
+// the usual one for 2D; the hybrid symmetric Gauss-Seidel smoother keeps the V-cycle symmetric, as PCG
+// needs. No aggressive coarsening: on SPH-like matrices (~27 nonzeros per row) it halves the setup but
+// more than doubles the iterations, no faster overall (measured at 60k and 125k unknowns).
+HYPRE_Solver make_amg_preconditioner() {
+  HYPRE_Solver amg = nullptr;
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
+  HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
+  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  HYPRE_BoomerAMGSetAggNumLevels(amg, 0);
+  HYPRE_BoomerAMGSetRelaxType(amg, 6);     // hybrid symmetric Gauss-Seidel
+  HYPRE_BoomerAMGSetNumSweeps(amg, 1);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1);       // one V-cycle per PCG iteration
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+  return amg;
+}
+
+class HypreAmgSolver final : public PressureLinearSolver {
+ public:
+  explicit HypreAmgSolver(double tolerance) : tolerance_(tolerance) { ensure_mpi_and_hypre(); }
+
+  LinearSolveReport solve(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out) override {
+    if (A_in.rows() != A_in.cols() || b_in.size() != A_in.rows())
+      throw std::invalid_argument("linear solve: A must be square and b the size of A");
+    LinearSolveReport report;
+    report.method = name();
+    const int n = static_cast<int>(A_in.rows());
+    if (x_out.size() != n) x_out = Eigen::VectorXd::Zero(n);
+    const double b_norm = b_in.norm();
+    if (b_norm == 0.0 || n == 0) {  // the solution of an SPD system with b = 0 is 0
+      x_out.setZero();
+      report.converged = true;
+      return report;
+    }
+    SparseMatrixRM compressed;  // hypre reads the rows back to back: a matrix with free space gets a copy
+    if (!A_in.isCompressed()) {
+      compressed = A_in;
+      compressed.makeCompressed();
+    }
+    const SparseMatrixRM& A = A_in.isCompressed() ? A_in : compressed;
+
+    std::vector<int> indices(n), row_sizes(n);
+    std::iota(indices.begin(), indices.end(), 0);
+    for (int i = 0; i < n; ++i) row_sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+    std::vector<int> diagonal_sizes = row_sizes, off_diagonal_sizes(n, 0);  // one rank: all diagonal block
+
+    HypreObjects h;
+    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &h.A);
+    HYPRE_IJMatrixSetObjectType(h.A, HYPRE_PARCSR);
+    HYPRE_IJMatrixSetDiagOffdSizes(h.A, diagonal_sizes.data(), off_diagonal_sizes.data());
+    HYPRE_IJMatrixInitialize(h.A);
+    HYPRE_IJMatrixSetValues(h.A, n, row_sizes.data(), indices.data(), A.innerIndexPtr(), A.valuePtr());
+    HYPRE_IJMatrixAssemble(h.A);
+    h.b = make_vector(n, indices.data(), b_in.data());
+    h.x = make_vector(n, indices.data(), x_out.data());  // the warm start
+    HYPRE_ParCSRMatrix A_par = nullptr;
+    HYPRE_ParVector b_par = nullptr, x_par = nullptr;
+    HYPRE_IJMatrixGetObject(h.A, reinterpret_cast<void**>(&A_par));
+    HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&b_par));
+    HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&x_par));
+
+    h.amg = make_amg_preconditioner();
+    HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &h.pcg);
+    HYPRE_PCGSetTol(h.pcg, tolerance_);
+    HYPRE_PCGSetTwoNorm(h.pcg, 1);  // stop on |r|_2 / |b|_2, the residual we report
+    HYPRE_PCGSetRecomputeResidual(h.pcg, 1);  // check it on the true residual, not the recursive one
+    HYPRE_PCGSetMaxIter(h.pcg, 1000);
+    HYPRE_PCGSetPrintLevel(h.pcg, 0);
+    HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
+    HYPRE_ParCSRPCGSetup(h.pcg, A_par, b_par, x_par);
+    HYPRE_ParCSRPCGSolve(h.pcg, A_par, b_par, x_par);
+    HYPRE_ClearAllErrors();  // not converging sets hypre's error flag; the report says so instead
+
+    HYPRE_Int iterations = 0;
+    HYPRE_PCGGetNumIterations(h.pcg, &iterations);
+    HYPRE_IJVectorGetValues(h.x, n, indices.data(), x_out.data());
+    report.iterations = iterations;
+    report.relative_residual = (b_in - A * x_out).norm() / b_norm;
+    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
+    return report;
+  }
+
+  std::string name() const override { return "amg-pcg"; }
+
+ private:
+  double tolerance_;
+};
+
+}  // namespace
+
+namespace detail {
+std::unique_ptr<PressureLinearSolver> make_hypre_amg_solver(double tolerance) {
+  return std::make_unique<HypreAmgSolver>(tolerance);
+}
+}  // namespace detail
+
+}  // namespace lcmsph
+
+#endif  // LCMSPH_HAVE_HYPRE

@@ -1,0 +1,102 @@
+// Eigen's preconditioned CG, and the factory that picks it or hypre's AMG (hypre_amg_solver.cpp).
+// GCC 12 reports false -Wmaybe-uninitialized in its AVX-512 intrinsics (_mm512_undefined_pd, GCC bug
+// 105593) when Eigen is built with -march=native; fixed in GCC 13.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "solvers/linear_solver.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lcmsph {
+
+namespace detail {
+// Defined in hypre_amg_solver.cpp, only when built with hypre.
+std::unique_ptr<PressureLinearSolver> make_hypre_amg_solver(double tolerance);
+}  // namespace detail
+
+namespace {
+
+// Above this many unknowns AMG's O(n) iteration count beats CG's O(sqrt n) growth (see the
+// measurements in the commit that added this file).
+constexpr std::size_t automatic_amg_threshold = 20000;
+
+// Generous: CG with a good preconditioner needs O(sqrt n) iterations on a 2D Laplacian.
+int max_cg_iterations(Eigen::Index n) { return static_cast<int>(10.0 * std::sqrt(double(n)) + 1000.0); }
+
+// Incomplete Cholesky in the natural (particle) order. Measured on SPH-like Laplacians (~27 nonzeros
+// per row, 5k-125k unknowns): 6x fewer iterations than Jacobi and 1.1-1.8x less time, warm or cold
+// (on a 9-point stencil they tie); AMD ordering takes 1.6x the iterations of natural. Eigen factors the
+// row-major matrix directly (its factor is column-major anyway): converting first gains nothing.
+class EigenCgSolver final : public PressureLinearSolver {
+ public:
+  explicit EigenCgSolver(double tolerance) : tolerance_(tolerance) {}
+
+  LinearSolveReport solve(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (A.rows() != A.cols() || b.size() != A.rows())
+      throw std::invalid_argument("linear solve: A must be square and b the size of A");
+    LinearSolveReport report;
+    report.method = name();
+    if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
+    const double b_norm = b.norm();
+    if (b_norm == 0.0) {  // the solution of an SPD system with b = 0 is 0
+      x.setZero();
+      report.converged = true;
+      return report;
+    }
+    Solver cg;
+    cg.setTolerance(tolerance_);
+    const int max_iterations = max_cg_iterations(A.rows());
+    cg.compute(A);
+    // CG stops on its recursively updated residual, which can drift just above the tolerance from the
+    // true one; a restart from the current x (at most twice) closes that gap.
+    for (int attempt = 0; attempt < 3 && report.iterations < max_iterations; ++attempt) {
+      cg.setMaxIterations(max_iterations - report.iterations);
+      x = cg.solveWithGuess(b, x);
+      report.iterations += static_cast<int>(cg.iterations());
+      report.relative_residual = (b - A * x).norm() / b_norm;
+      if (report.relative_residual <= tolerance_ || cg.info() == Eigen::NumericalIssue) break;
+    }
+    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
+    return report;
+  }
+
+  std::string name() const override { return "cg+ic"; }
+
+ private:
+  using Preconditioner = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+  // Lower: the product reads only the lower triangle, sequentially. Lower|Upper would use Eigen's
+  // OpenMP row-parallel product instead: no faster on one thread, and 2-60x slower (measured) when the
+  // 2 cores are shared with other work, as its threads wait on each other every iteration.
+  using Solver = Eigen::ConjugateGradient<SparseMatrixRM, Eigen::Lower, Preconditioner>;
+  double tolerance_;
+};
+
+}  // namespace
+
+bool amg_available() {
+#ifdef LCMSPH_HAVE_HYPRE
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::unique_ptr<PressureLinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance,
+                                                         std::size_t unknowns) {
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    throw std::invalid_argument("linear solver tolerance must be in (0, 1)");
+  const bool use_amg = kind == LinearSolverKind::amg ||
+                       (kind == LinearSolverKind::automatic && amg_available() && unknowns > automatic_amg_threshold);
+  if (!use_amg) return std::make_unique<EigenCgSolver>(tolerance);
+#ifdef LCMSPH_HAVE_HYPRE
+  return detail::make_hypre_amg_solver(tolerance);
+#else
+  throw std::runtime_error(
+      "linear solver \"amg\" needs hypre, and this lcmsph was built without it (install libhypre-dev and "
+      "rebuild, or use \"cg\")");
+#endif
+}
+
+}  // namespace lcmsph

@@ -1,0 +1,38 @@
+#pragma once
+// The sparse SPD linear solver behind the Darcy projection's pressure Poisson system, solved once per
+// time step: Eigen's preconditioned CG, or hypre's BoomerAMG-preconditioned CG when built with hypre.
+#include <Eigen/Sparse>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "case/case.hpp"
+
+namespace lcmsph {
+
+using SparseMatrixRM = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+struct LinearSolveReport {
+  int iterations = 0;
+  double relative_residual = 0.0;  // |b - A x| / |b| at the end (0 when b = 0)
+  bool converged = false;
+  std::string method;              // "cg+ic", "amg-pcg", ...
+};
+
+class PressureLinearSolver {       // one per simulation; not thread-safe; no global state besides MPI init
+ public:
+  virtual ~PressureLinearSolver() = default;
+  // A: symmetric positive definite, CSR (row-major) with sorted column indices; its size and pattern
+  // change from call to call (particles move). x: warm start on entry (resized with zeros if its size
+  // differs from A's), solution on exit.
+  virtual LinearSolveReport solve(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  virtual std::string name() const = 0;
+};
+
+// tolerance: relative residual target. automatic: AMG (if built with hypre) when unknowns > 20000, else CG.
+// Throws std::runtime_error with a clear one-line message if kind == amg and hypre is not available.
+std::unique_ptr<PressureLinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, std::size_t unknowns);
+bool amg_available();  // true when built with hypre
+
+}  // namespace lcmsph

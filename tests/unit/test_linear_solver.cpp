@@ -1,0 +1,191 @@
+// The pressure linear solvers (src/solvers/linear_solver.hpp): Eigen CG and, when built with hypre,
+// AMG-PCG, on 2D 9-point Poisson systems whose exact discrete solution is known (b = A u).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "solvers/linear_solver.hpp"
+
+namespace lcmsph {
+namespace {
+
+struct PoissonProblem {
+  SparseMatrixRM A;
+  Eigen::VectorXd u;  // the exact discrete solution
+  Eigen::VectorXd b;  // A u
+};
+
+// -Laplacian, 9-point stencil on the m x m interior nodes of the unit square, Dirichlet boundary
+// (eliminated): SPD, with an SPH-like stencil of neighbours in every direction.
+PoissonProblem poisson_9point(int m) {
+  const double h = 1.0 / (m + 1);
+  const double scale = 1.0 / (6.0 * h * h);
+  std::vector<Eigen::Triplet<double>> entries;
+  PoissonProblem p;
+  p.u.resize(m * m);
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < m; ++j) {
+      const double x = (i + 1) * h, y = (j + 1) * h;
+      p.u[i * m + j] = 1.0 + x + 2.0 * y * y + x * x * y;  // smooth, not an eigenvector of A
+      for (int di = -1; di <= 1; ++di) {
+        for (int dj = -1; dj <= 1; ++dj) {
+          const int a = i + di, c = j + dj;
+          if (a < 0 || c < 0 || a >= m || c >= m) continue;
+          const double w = (di == 0 && dj == 0) ? 20.0 : (di == 0 || dj == 0) ? -4.0 : -1.0;
+          entries.emplace_back(i * m + j, a * m + c, w * scale);
+        }
+      }
+    }
+  }
+  p.A.resize(m * m, m * m);
+  p.A.setFromTriplets(entries.begin(), entries.end());
+  p.b = p.A * p.u;
+  return p;
+}
+
+std::vector<LinearSolverKind> available_kinds() {
+  std::vector<LinearSolverKind> kinds = {LinearSolverKind::cg};
+  if (amg_available()) kinds.push_back(LinearSolverKind::amg);
+  return kinds;
+}
+
+double max_error(const Eigen::VectorXd& x, const Eigen::VectorXd& u) { return (x - u).lpNorm<Eigen::Infinity>(); }
+
+TEST(LinearSolver, SolvesPoissonToTolerance) {
+  const PoissonProblem p = poisson_9point(60);
+  const double tolerance = 1e-10;
+  for (LinearSolverKind kind : available_kinds()) {
+    auto solver = make_linear_solver(kind, tolerance, p.b.size());
+    Eigen::VectorXd x;
+    const LinearSolveReport r = solver->solve(p.A, p.b, x);
+    SCOPED_TRACE(r.method);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LE(r.relative_residual, tolerance);
+    EXPECT_NEAR(r.relative_residual, (p.b - p.A * x).norm() / p.b.norm(), 1e-14);
+    EXPECT_GT(r.iterations, 0);
+    // cond(A) ~ 1.6e3 here, so the error is at most ~1e-7 relative; |u| <= 5.
+    EXPECT_LT(max_error(x, p.u), 1e-6);
+  }
+}
+
+TEST(LinearSolver, WarmStartFromTheSolutionTakesAtMostOneIteration) {
+  const PoissonProblem p = poisson_9point(40);
+  for (LinearSolverKind kind : available_kinds()) {
+    auto solver = make_linear_solver(kind, 1e-8, p.b.size());
+    Eigen::VectorXd x = p.u;
+    const LinearSolveReport r = solver->solve(p.A, p.b, x);
+    SCOPED_TRACE(r.method);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LE(r.iterations, 1);
+    EXPECT_LT(max_error(x, p.u), 1e-9);
+  }
+}
+
+TEST(LinearSolver, SizeAndPatternMayChangeBetweenCalls) {
+  for (LinearSolverKind kind : available_kinds()) {
+    auto solver = make_linear_solver(kind, 1e-10, 0);
+    Eigen::VectorXd x;  // carried from call to call: resized with zeros when the size changes
+    for (int m : {30, 45, 20, 45}) {
+      const PoissonProblem p = poisson_9point(m);
+      const LinearSolveReport r = solver->solve(p.A, p.b, x);
+      SCOPED_TRACE(r.method + " m=" + std::to_string(m));
+      ASSERT_EQ(x.size(), p.b.size());
+      EXPECT_TRUE(r.converged);
+      EXPECT_LT(max_error(x, p.u), 1e-6);
+    }
+  }
+}
+
+// A matrix still in Eigen's uncompressed (insertion) mode has gaps between its rows.
+TEST(LinearSolver, AcceptsUncompressedMatrix) {
+  const PoissonProblem p = poisson_9point(20);
+  SparseMatrixRM A = p.A;
+  A.reserve(Eigen::VectorXi::Constant(A.rows(), 2));
+  ASSERT_FALSE(A.isCompressed());
+  for (LinearSolverKind kind : available_kinds()) {
+    auto solver = make_linear_solver(kind, 1e-10, p.b.size());
+    Eigen::VectorXd x;
+    const LinearSolveReport r = solver->solve(A, p.b, x);
+    SCOPED_TRACE(r.method);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(max_error(x, p.u), 1e-6);
+  }
+}
+
+TEST(LinearSolver, ZeroRightHandSideGivesZero) {
+  const PoissonProblem p = poisson_9point(10);
+  for (LinearSolverKind kind : available_kinds()) {
+    auto solver = make_linear_solver(kind, 1e-8, p.b.size());
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(p.b.size());
+    const LinearSolveReport r = solver->solve(p.A, Eigen::VectorXd::Zero(p.b.size()), x);
+    EXPECT_TRUE(r.converged);
+    EXPECT_EQ(r.relative_residual, 0.0);
+    EXPECT_EQ(x.norm(), 0.0);
+  }
+}
+
+TEST(LinearSolver, UnreachableToleranceReportsNotConvergedInsteadOfThrowing) {
+  const PoissonProblem p = poisson_9point(12);
+  for (LinearSolverKind kind : available_kinds()) {
+    auto solver = make_linear_solver(kind, 1e-30, p.b.size());
+    Eigen::VectorXd x;
+    LinearSolveReport r;
+    ASSERT_NO_THROW(r = solver->solve(p.A, p.b, x));
+    SCOPED_TRACE(r.method);
+    EXPECT_FALSE(r.converged);
+    EXPECT_LT(max_error(x, p.u), 1e-8);  // still the best it could do
+  }
+}
+
+TEST(LinearSolver, AutomaticPicksCgForSmallAndAmgForLargeSystems) {
+  EXPECT_EQ(make_linear_solver(LinearSolverKind::automatic, 1e-8, 5000)->name(), "cg+ic");
+  EXPECT_EQ(make_linear_solver(LinearSolverKind::automatic, 1e-8, 200000)->name(),
+            amg_available() ? "amg-pcg" : "cg+ic");
+  EXPECT_EQ(make_linear_solver(LinearSolverKind::cg, 1e-8, 200000)->name(), "cg+ic");
+}
+
+TEST(LinearSolver, AmgWithoutHypreThrows) {
+  if (amg_available()) GTEST_SKIP() << "built with hypre";
+  EXPECT_THROW(make_linear_solver(LinearSolverKind::amg, 1e-8, 100), std::runtime_error);
+}
+
+TEST(LinearSolver, RejectsToleranceOutsideZeroOne) {
+  EXPECT_THROW(make_linear_solver(LinearSolverKind::cg, 0.0, 100), std::invalid_argument);
+  EXPECT_THROW(make_linear_solver(LinearSolverKind::cg, 1.5, 100), std::invalid_argument);
+}
+
+// Resident memory of this process, in bytes (Linux); 0 where /proc is missing.
+long resident_bytes() {
+  long pages_total = 0, pages_resident = 0;
+  FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  const int read = std::fscanf(f, "%ld %ld", &pages_total, &pages_resident);
+  std::fclose(f);
+  return read == 2 ? pages_resident * 4096 : 0;
+}
+
+// hypre objects are made and destroyed in every call: repeating a solve must not grow memory.
+TEST(LinearSolver, RepeatedAmgSolvesDoNotLeak) {
+  if (!amg_available()) GTEST_SKIP() << "built without hypre";
+  const PoissonProblem p = poisson_9point(30);
+  auto solver = make_linear_solver(LinearSolverKind::amg, 1e-8, p.b.size());
+  Eigen::VectorXd x;
+  for (int k = 0; k < 10; ++k) {  // let the allocator reach its steady state first
+    x.resize(0);
+    solver->solve(p.A, p.b, x);
+  }
+  const long before = resident_bytes();
+  for (int k = 0; k < 200; ++k) {
+    x.resize(0);
+    ASSERT_TRUE(solver->solve(p.A, p.b, x).converged);
+  }
+  const long growth = resident_bytes() - before;
+  // One solve's hypre objects for 900 unknowns take ~0.5 MB: leaking them would add ~100 MB.
+  EXPECT_LT(growth, 8L << 20) << "resident memory grew by " << growth << " bytes over 200 solves";
+}
+
+}  // namespace
+}  // namespace lcmsph
