@@ -1,6 +1,8 @@
 #include "boundary/air_lattice.hpp"
 
 #include "sph/cloud_in_cell.hpp"
+#include "geometry/mold.hpp"
+#include "geometry/seeding.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,8 +22,8 @@ AirLattice::AirLattice(Vec2 origin, double spacing, long nx, long ny, std::vecto
   }
 }
 
-void AirLattice::update(const Particles& P) {
-  const std::vector<double> occupancy = resin_occupancy(P, NodeGrid{origin_, dx_, nx_, ny_});
+void AirLattice::update(const Particles& P, bool with_gate_buffers) {
+  const std::vector<double> occupancy = resin_occupancy(P, NodeGrid{origin_, dx_, nx_, ny_}, with_gate_buffers);
   const double cell = dx_ * dx_;
   for (std::size_t c = 0; c < air_.size(); ++c) {
     if (types_[c] == LatticeNode::ambient) continue;  // fixed
@@ -57,6 +59,23 @@ void AirLattice::node_range(Vec2 p, double radius, long& i0, long& i1, long& j0,
   j0 = std::max(0L, static_cast<long>(std::floor((p.y - radius - origin_.y) * inv_dx - 0.5)));
   i1 = std::min(nx_ - 1, static_cast<long>(std::ceil((p.x + radius - origin_.x) * inv_dx - 0.5)));
   j1 = std::min(ny_ - 1, static_cast<long>(std::ceil((p.y + radius - origin_.y) * inv_dx - 0.5)));
+}
+
+AirLattice make_air_lattice(const Mold& mold, const Lattice& lattice, int margin) {
+  const double dx = lattice.spacing;
+  const Vec2 origin = lattice.origin - Vec2{margin * dx, margin * dx};
+  const long nx = static_cast<long>(std::ceil((mold.upper().x - lattice.origin.x) / dx)) + 2 * margin + 1;
+  const long ny = static_cast<long>(std::ceil((mold.upper().y - lattice.origin.y) / dx)) + 2 * margin + 1;
+  std::vector<LatticeNode> types(static_cast<std::size_t>(nx * ny), LatticeNode::none);
+  for (long j = 0; j < ny; ++j) {
+    for (long i = 0; i < nx; ++i) {
+      const Vec2 p{origin.x + (i + 0.5) * dx, origin.y + (j + 0.5) * dx};
+      LatticeNode& type = types[static_cast<std::size_t>(j * nx + i)];
+      if (mold.inside_cavity(p)) type = LatticeNode::cavity;
+      else if (mold.vent_region(p, margin * dx) >= 0) type = LatticeNode::ambient;
+    }
+  }
+  return AirLattice(origin, dx, nx, ny, std::move(types));
 }
 
 }  // namespace lcmsph

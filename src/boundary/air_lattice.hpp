@@ -17,15 +17,21 @@ namespace lcmsph {
 
 enum class LatticeNode : std::uint8_t { none = 0, cavity = 1, ambient = 2 };
 
+class Mold;
+struct Lattice;
+
 class AirLattice {
  public:
   AirLattice() = default;
   // Nodes at origin + ((i + 0.5) dx, (j + 0.5) dx), 0 <= i < nx, 0 <= j < ny, of type types[j * nx + i].
   AirLattice(Vec2 origin, double spacing, long nx, long ny, std::vector<LatticeNode> types);
 
-  void update(const Particles& particles);  // redeposit the resin
+  // Redeposits the resin (and the gate buffers when asked: see resin_occupancy).
+  void update(const Particles& particles, bool with_gate_buffers = false);
 
   bool empty() const { return nx_ == 0; }
+  long nx() const { return nx_; }
+  long ny() const { return ny_; }
   double spacing() const { return dx_; }
   Vec2 node(long i, long j) const { return {origin_.x + (i + 0.5) * dx_, origin_.y + (j + 0.5) * dx_}; }
   // Volume of virtual air (colour 0) at a node.
@@ -49,5 +55,9 @@ class AirLattice {
   std::vector<double> air_;
   std::vector<double> ambient_;
 };
+
+// The lattice of virtual air nodes over the cavity (nodes of `lattice`), extended by `margin` nodes
+// on every side so that it holds the ambient region behind the vents.
+AirLattice make_air_lattice(const Mold& mold, const Lattice& lattice, int margin);
 
 }  // namespace lcmsph

@@ -11,7 +11,7 @@
 #include "output/progress.hpp"
 #include "output/timeseries_writer.hpp"
 #include "output/vtp_writer.hpp"
-#include "solvers/wcsph_solver.hpp"
+#include "solvers/fill_solver.hpp"
 
 namespace lcmsph {
 
@@ -27,7 +27,11 @@ std::vector<std::string> timeseries_columns(const Case& c) {
   std::vector<std::string> columns = {"time_s",        "filled_fraction", "filled_fraction_mean", "front_xmin_m",
                                       "front_xmax_m",  "front_ymin_m",    "front_ymax_m",
                                       "max_density_variation"};
-  for (const GateSpec& g : c.gates) columns.push_back("p_" + g.name + "_Pa");
+  // Each gate's pressure and, beside it, its resin flow rate (volume per unit depth and time).
+  for (const GateSpec& g : c.gates) {
+    columns.push_back("p_" + g.name + "_Pa");
+    columns.push_back("q_" + g.name + "_m2_s");
+  }
   for (const char* extra : {"injected_volume_m2", "vented_volume_m2", "resin_particles", "total_particles",
                             "leaked_particles", "max_speed_m_s", "steps"})
     columns.emplace_back(extra);
@@ -37,7 +41,10 @@ std::vector<std::string> timeseries_columns(const Case& c) {
 std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fraction, long long steps) {
   std::vector<double> row = {d.time, d.filled_fraction, mean_fraction, d.front_xmin, d.front_xmax,
                              d.front_ymin, d.front_ymax, d.max_density_variation};
-  row.insert(row.end(), d.gate_pressures.begin(), d.gate_pressures.end());
+  for (std::size_t g = 0; g < d.gate_pressures.size(); ++g) {
+    row.push_back(d.gate_pressures[g]);
+    row.push_back(g < d.gate_flow_rates.size() ? d.gate_flow_rates[g] : std::nan(""));
+  }
   for (double v : {d.injected_volume, d.vented_volume, static_cast<double>(d.resin_particles),
                    static_cast<double>(d.total_particles), static_cast<double>(d.leaked_particles), d.max_speed,
                    static_cast<double>(steps)})
@@ -48,7 +55,7 @@ std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fractio
 // Observers of one run: everything written to the output directory.
 class RunRecorder {
  public:
-  RunRecorder(const Case& c, const std::filesystem::path& dir, const WcsphSolver& solver)
+  RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver)
       : case_(c), dir_(dir), series_(dir / "timeseries.csv", timeseries_columns(c)),
         fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)) {
     if (c.output.snapshots) {
@@ -64,7 +71,7 @@ class RunRecorder {
     integrated_time_ += dt;
   }
 
-  void sample(const WcsphSolver& solver) {
+  void sample(const FillSolver& solver) {
     const FlowDiagnostics d = solver.diagnostics();
     const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
     fraction_integral_ = integrated_time_ = 0.0;
@@ -81,7 +88,7 @@ class RunRecorder {
     particles_max_ = std::max(particles_max_, d.total_particles);
   }
 
-  void track_fill(const WcsphSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
+  void track_fill(const FillSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
   void write_fill_map() const { fill_map_.write_csv(dir_ / "fill_time.csv"); }
 
   void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name) {
@@ -91,12 +98,12 @@ class RunRecorder {
     pvd_->add(time, relative);
   }
 
-  void snapshot(const WcsphSolver& solver) {
-    snapshot(solver.particles(), solver.time(), solver.derived().model.pressure_datum,
+  void snapshot(const FillSolver& solver) {
+    snapshot(solver.particles(), solver.time(), solver.output_pressure_datum(),
              fmt::format("snapshot_{:05d}", snapshots_++));
   }
 
-  RunSummary summary(const WcsphSolver& solver) const {
+  RunSummary summary(const FillSolver& solver) const {
     RunSummary s;
     s.steps = solver.steps();
     s.particles_max = particles_max_;
@@ -121,13 +128,11 @@ class RunRecorder {
   std::size_t leaked_reported_ = 0;
 };
 
-nlohmann::json derived_json(const WcsphSolver& solver, double wall_s, double particle_steps) {
+nlohmann::json derived_json(const FillSolver& solver, double wall_s, double particle_steps) {
   const DerivedParameters& d = solver.derived();
   return {
       {"smoothing_length_m", d.model.smoothing_length},
       {"spacing_m", d.model.spacing},
-      {"sound_speed_source", d.sound_speed_source},
-      {"time_step_limit", d.time_step_limit},
       {"fill_time_lower_bound_s", d.fill_time_lower_bound},
       {"capillary_pressure_Pa", d.model.capillary_pressure},
       {"threads", omp_get_max_threads()},
@@ -147,7 +152,8 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   std::filesystem::create_directories(options.out_dir);
   write_file_atomically(options.out_dir / "case.toml", c.toml_text);
 
-  WcsphSolver solver(c);
+  const std::unique_ptr<FillSolver> solver_owner = make_fill_solver(c);
+  FillSolver& solver = *solver_owner;
   RunRecorder recorder(c, options.out_dir, solver);
   ProgressReporter progress(stderr, c.simulation.end_time, c.simulation.output_interval,
                             options.show_progress && stream_is_terminal(stderr));
@@ -193,10 +199,12 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
       const std::string problem = solver.check_health(density_limit);
       if (!problem.empty()) {
         status = "diverged";
-        message = fmt::format(
-            "{}: the run went unstable; raise sph.sound_speed (now {:.4g} m/s), lower sph.time_step "
-            "(now {:.4g} s) or sph.cfl, or refine sph.spacing",
-            problem, solver.derived().model.sound_speed, solver.time_step());
+        message = c.simulation.solver == "darcy"
+                      ? fmt::format("{}: the run went unstable; lower darcy.courant (now {:.3g}) or darcy.tolerance, "
+                                    "or refine sph.spacing", problem, c.darcy.courant)
+                      : fmt::format("{}: the run went unstable; raise sph.sound_speed (now {:.4g} m/s), lower "
+                                    "sph.time_step (now {:.4g} s) or sph.cfl, or refine sph.spacing",
+                                    problem, solver.derived().model.sound_speed, solver.time_step());
         recorder.sample(solver);  // the state that failed, so the series and maxima show it
         break;
       }
@@ -223,7 +231,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
 
   if (status == "diverged") {
     solver.restore(last_good, last_good_time, last_good_steps);
-    recorder.snapshot(last_good, last_good_time, solver.derived().model.pressure_datum, "last_good");
+    recorder.snapshot(last_good, last_good_time, solver.output_pressure_datum(), "last_good");
   }
   if (status != "diverged") recorder.track_fill(solver);
   recorder.write_fill_map();
@@ -236,6 +244,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   s.wall_s = wall_s;
   s.fill_milestones = milestones;
   s.extra = derived_json(solver, wall_s, particle_steps);
+  s.extra.update(solver.summary_json());
   write_summary_json(options.out_dir / "summary.json", s);
   progress.finish(fmt::format("{}: t = {:.4g} s, filled {:.2f} %, {} steps, {:.1f} s wall{}", status,
                               solver.time(), 100.0 * solver.filled_fraction(), solver.steps(), wall_s,

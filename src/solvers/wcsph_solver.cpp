@@ -19,27 +19,6 @@
 
 namespace lcmsph {
 
-namespace {
-
-// The lattice of virtual air nodes, wide enough to hold the ambient region behind the vents.
-AirLattice make_air_lattice(const Mold& mold, const Lattice& lattice, int margin) {
-  const double dx = lattice.spacing;
-  const Vec2 origin = lattice.origin - Vec2{margin * dx, margin * dx};
-  const long nx = static_cast<long>(std::ceil((mold.upper().x - lattice.origin.x) / dx)) + 2 * margin + 1;
-  const long ny = static_cast<long>(std::ceil((mold.upper().y - lattice.origin.y) / dx)) + 2 * margin + 1;
-  std::vector<LatticeNode> types(static_cast<std::size_t>(nx * ny), LatticeNode::none);
-  for (long j = 0; j < ny; ++j) {
-    for (long i = 0; i < nx; ++i) {
-      const Vec2 p{origin.x + (i + 0.5) * dx, origin.y + (j + 0.5) * dx};
-      LatticeNode& type = types[static_cast<std::size_t>(j * nx + i)];
-      if (mold.inside_cavity(p)) type = LatticeNode::cavity;
-      else if (mold.vent_region(p, margin * dx) >= 0) type = LatticeNode::ambient;
-    }
-  }
-  return AirLattice(origin, dx, nx, ny, std::move(types));
-}
-
-}  // namespace
 
 WcsphSolver::WcsphSolver(const Case& c)
     : mold_(c.mold, c.gates, c.vents),
@@ -218,6 +197,9 @@ FlowDiagnostics WcsphSolver::diagnostics() const {
   d.filled_fraction = d.resin_volume / derived_.cavity_area;
   d.gate_pressures = inflow_->gate_pressures(P, kernel_, derived_.model);
   for (double& p : d.gate_pressures) p += derived_.model.pressure_datum;  // relative to ambient
+  // The gate imposes the interstitial velocity U: the resin flow rate is eps U w.
+  for (const GateBuffer& b : inflow_->gates())
+    d.gate_flow_rates.push_back(derived_.model.porosity * b.velocity * b.opening.width);
   d.injected_volume = injected_volume_;
   d.vented_volume = outflow_.vented_volume;
   d.total_particles = P.size();
@@ -241,6 +223,11 @@ void WcsphSolver::fill_cavity_with_resin() {
   for (const Vec2& node : seed_cavity_nodes(mold_, make_lattice(mold_, derived_.model.spacing)))
     particles_.push_back(node.x, node.y, 0.0, 0.0, rho0, rho0 * particle_volume_, ParticleKind::resin, 0);
   lists_stale_ = true;
+}
+
+nlohmann::json WcsphSolver::summary_json() const {
+  return {{"solver", "wcsph"}, {"sound_speed_source", derived_.sound_speed_source},
+          {"time_step_limit", derived_.time_step_limit}};
 }
 
 void WcsphSolver::restore(const Particles& state, double time, long long steps) {

@@ -14,6 +14,7 @@
 #include "geometry/mold.hpp"
 #include "physics/flow_fields.hpp"
 #include "solvers/derived_parameters.hpp"
+#include "solvers/fill_solver.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
@@ -21,44 +22,32 @@
 
 namespace lcmsph {
 
-struct FlowDiagnostics {
-  double time = 0.0;
-  double filled_fraction = 0.0;      // sum of m/rho of the resin in the mold / cavity area
-  double resin_volume = 0.0;         // m^2 per unit depth
-  double front_xmin = 0.0, front_xmax = 0.0, front_ymin = 0.0, front_ymax = 0.0;  // extent incl. dx/2
-  double max_density_variation = 0.0;  // max |rho - rho0| / rho0 over the resin
-  double max_speed = 0.0;
-  std::vector<double> gate_pressures;  // Pa, one per gate
-  double injected_volume = 0.0;        // m^2: sum of m/rho of the particles that crossed a gate line
-  double vented_volume = 0.0;
-  std::size_t resin_particles = 0, total_particles = 0, leaked_particles = 0;
-  Vec2 last_leak{0.0, 0.0};          // where the last leaked particle was found
-};
-
-class WcsphSolver {
+class WcsphSolver final : public FillSolver {
  public:
   explicit WcsphSolver(const Case& c);
 
-  void step();
+  void step() override;
   // NaN or a density variation beyond `limit`: returns the reason, empty when the state is sound.
-  std::string check_health(double density_limit) const;
+  std::string check_health(double density_limit) const override;
 
-  double time() const { return time_; }
-  long long steps() const { return steps_; }
-  double time_step() const { return dt_; }
-  const Particles& particles() const { return particles_; }
-  const Mold& mold() const { return mold_; }
-  const DerivedParameters& derived() const { return derived_; }
+  double time() const override { return time_; }
+  long long steps() const override { return steps_; }
+  double time_step() const override { return dt_; }
+  const Particles& particles() const override { return particles_; }
+  const Mold& mold() const override { return mold_; }
+  const DerivedParameters& derived() const override { return derived_; }
   const GateInflow& gates() const { return *inflow_; }
-  FlowDiagnostics diagnostics() const;
-  double filled_fraction() const;  // the cheap part of diagnostics(), for every step
+  FlowDiagnostics diagnostics() const override;
+  double filled_fraction() const override;
+  double output_pressure_datum() const override { return derived_.model.pressure_datum; }
+  nlohmann::json summary_json() const override;
 
   // Puts resin at rest on every cavity lattice node (a mold already full: benchmarks, and tests of
   // the steady state).
   void fill_cavity_with_resin();
 
   // Restores a state saved with particles() (the last good state after a divergence).
-  void restore(const Particles& state, double time, long long steps);
+  void restore(const Particles& state, double time, long long steps) override;
 
  private:
   bool needs_air_lattice() const;

@@ -4,11 +4,11 @@
 
 namespace lcmsph {
 
-std::vector<double> resin_occupancy(const Particles& P, const NodeGrid& grid) {
+std::vector<double> resin_occupancy(const Particles& P, const NodeGrid& grid, bool with_gate_buffers) {
   std::vector<double> occupancy(static_cast<std::size_t>(grid.nx * grid.ny), 0.0);
   const double inv_dx = 1.0 / grid.spacing;
   for (std::size_t k = 0; k < P.size(); ++k) {
-    if (P.kind[k] != ParticleKind::resin) continue;
+    if (P.kind[k] != ParticleKind::resin && !(with_gate_buffers && P.kind[k] == ParticleKind::inlet)) continue;
     const double fx = (P.x[k] - grid.origin.x) * inv_dx - 0.5, fy = (P.y[k] - grid.origin.y) * inv_dx - 0.5;
     const long i = static_cast<long>(std::floor(fx)), j = static_cast<long>(std::floor(fy));
     const double tx = fx - i, ty = fy - j;

@@ -17,7 +17,8 @@ struct NodeGrid {          // nodes at origin + ((i + 0.5) dx, (j + 0.5) dx), 0 
 
 // Resin volume m/rho of every resin particle spread on its four surrounding nodes with bilinear
 // weights, in units of the cell volume dx^2 (a particle on a node at rest density gives that node 1).
-// Index with grid.index(i, j); deposits that fall off the grid are dropped.
-std::vector<double> resin_occupancy(const Particles& particles, const NodeGrid& grid);
+// Index with grid.index(i, j); deposits that fall off the grid are dropped. `with_gate_buffers`: the
+// gate buffers' particles count too (resin about to enter, so the nodes at a gate are never empty).
+std::vector<double> resin_occupancy(const Particles& particles, const NodeGrid& grid, bool with_gate_buffers = false);
 
 }  // namespace lcmsph

@@ -11,6 +11,8 @@ enum class ParticleKind : std::uint8_t {
   resin = 0,  // moves with eq. (10); counts towards the wetted fraction
   wall = 1,   // fixed mold wall particle, pressure and velocity from the resin (Adami et al. 2012)
   inlet = 2,  // gate buffer particle, moves at the infusion velocity; becomes resin at the gate line
+  air = 3,    // Darcy solver only, within a step: a ghost node of the unwetted cavity or behind a vent,
+              // carrying the pressure of the free surface continued beyond it (never seen outside step())
 };
 
 struct Particles {

@@ -1,0 +1,147 @@
+#include "boundary/darcy_gates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace lcmsph {
+
+namespace {
+
+// Rings of a hole gate at radii r0 - (l + 1/2) dx that stay clear of the centre.
+int circle_layers(double radius, double dx, int layers) {
+  const int fit = static_cast<int>(std::ceil(radius / dx - 0.75));
+  return std::clamp(fit, 1, layers);
+}
+
+}  // namespace
+
+DarcyGates::DarcyGates(const std::vector<Opening>& gates, const std::vector<GateSpec>& specs,
+                       const Lattice& lattice, int layers, double mobility, double porosity,
+                       double capillary_pressure)
+    : gates_(gates), specs_(specs), dx_(lattice.spacing) {
+  for (std::size_t g = 0; g < gates_.size(); ++g) {
+    const Opening& o = gates_[g];
+    const GateSpec& spec = specs_[g];
+    std::vector<GateColumn> cols;
+    if (o.is_circle()) {
+      const int n = std::max(8, static_cast<int>(std::lround(2.0 * std::numbers::pi * o.radius / dx_)));
+      for (int k = 0; k < n; ++k) {
+        const double angle = 2.0 * std::numbers::pi * (k + 0.5) / n;
+        const Vec2 u{std::cos(angle), std::sin(angle)};
+        cols.push_back({g, o.centre + o.radius * u, u, 2.0 * std::numbers::pi * o.radius / n, 0.0, 0.0, 0.0});
+      }
+      layers_.push_back(circle_layers(o.radius, dx_, layers));
+    } else {
+      const GateRow row = gate_row(o, lattice);
+      for (const Vec2& q : row.points) cols.push_back({g, q, o.inward_normal, row.row_spacing, 0.0, 0.0, 0.0});
+      layers_.push_back(layers);
+    }
+    for (GateColumn& c : cols) {
+      if (spec.drive == GateDrive::velocity) {
+        c.velocity = spec.velocity;
+        c.flux = porosity * spec.velocity * c.width;
+      } else {
+        // First estimate: the front one spacing from the gate (1D Darcy flow), refined by the solve.
+        c.pressure = spec.pressure;
+        c.flux = mobility * std::max(spec.pressure - capillary_pressure, 0.0) / dx_ * c.width;
+        c.velocity = c.flux / (porosity * c.width);
+      }
+      columns_.push_back(c);
+    }
+  }
+}
+
+double DarcyGates::depth(std::size_t column, Vec2 x) const {
+  const GateColumn& c = columns_[column];
+  const Opening& o = gates_[c.gate];
+  if (o.is_circle()) return o.radius - norm(x - o.centre);
+  return -dot(x - c.base, c.normal);
+}
+
+double DarcyGates::buffer_area(std::size_t column, Vec2 x) const {
+  const GateColumn& c = columns_[column];
+  const Opening& o = gates_[c.gate];
+  if (!o.is_circle()) return c.width * dx_;
+  // Rings inside the port are shorter than its circumference: a ring particle stands for less area.
+  return c.width * dx_ * std::max(norm(x - o.centre) / o.radius, 0.1);
+}
+
+void DarcyGates::seed(Particles& P, double rest_density) const {
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    const GateColumn& c = columns_[k];
+    const int layers = layers_[c.gate];
+    const double first = pressure_driven(k) ? -0.5 : 0.5;  // depth of the first row, in spacings
+    for (int l = 0; l < layers; ++l) {
+      const Vec2 x = c.base - ((first + l) * dx_) * c.normal;
+      const Vec2 v = c.velocity * c.normal;
+      P.push_back(x.x, x.y, v.x, v.y, rest_density, rest_density * buffer_area(k, x), ParticleKind::inlet,
+                  static_cast<std::int32_t>(k));
+    }
+  }
+}
+
+void DarcyGates::advance(Particles& P, double dt) const {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::inlet) continue;
+    const GateColumn& c = columns_[static_cast<std::size_t>(P.tag[i])];
+    P.vx[i] = c.velocity * c.normal.x;
+    P.vy[i] = c.velocity * c.normal.y;
+    P.x[i] += P.vx[i] * dt;
+    P.y[i] += P.vy[i] * dt;
+  }
+}
+
+DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density) const {
+  DarcyConversion converted;
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::inlet) continue;
+    const auto k = static_cast<std::size_t>(P.tag[i]);
+    const GateColumn& c = columns_[k];
+    const Vec2 x{P.x[i], P.y[i]};
+    if (depth(k, x) >= 0.0) continue;
+    const double area = c.width * dx_;  // the resin it becomes carries the column's cell
+    P.kind[i] = ParticleKind::resin;
+    P.m[i] = rest_density * area;
+    P.tag[i] = static_cast<std::int32_t>(c.gate);
+    const Vec2 back = x - (layers_[c.gate] * dx_) * c.normal;
+    P.push_back(back.x, back.y, P.vx[i], P.vy[i], rest_density, rest_density * buffer_area(k, back),
+                ParticleKind::inlet, static_cast<std::int32_t>(k));
+    ++converted.particles;
+    converted.volume += area;
+  }
+  return converted;
+}
+
+void DarcyGates::update_velocities(double porosity) {
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    if (!pressure_driven(k)) continue;
+    GateColumn& c = columns_[k];
+    c.velocity = std::max(c.flux, 0.0) / (porosity * c.width);
+  }
+}
+
+double DarcyGates::max_velocity() const {
+  double v = 0.0;
+  for (const GateColumn& c : columns_) v = std::max(v, c.velocity);
+  return v;
+}
+
+std::vector<double> DarcyGates::gate_pressures() const {
+  std::vector<double> sum(gates_.size(), 0.0), width(gates_.size(), 0.0);
+  for (const GateColumn& c : columns_) {
+    sum[c.gate] += c.pressure * c.width;
+    width[c.gate] += c.width;
+  }
+  for (std::size_t g = 0; g < sum.size(); ++g) sum[g] = width[g] > 0.0 ? sum[g] / width[g] : 0.0;
+  return sum;
+}
+
+std::vector<double> DarcyGates::gate_flow_rates() const {
+  std::vector<double> q(gates_.size(), 0.0);
+  for (const GateColumn& c : columns_) q[c.gate] += c.flux;
+  return q;
+}
+
+}  // namespace lcmsph

@@ -1,0 +1,78 @@
+#pragma once
+// Gates of the Darcy-projection solver, as columns. Each gate is cut into columns of about one particle
+// spacing (a segment gate along its line, a hole gate round its circle); each column has `layers`
+// buffer particles behind the gate line that move into the mold at the column's interstitial velocity
+// and become resin when they cross the line (as in the weakly compressible solver's GateInflow), and
+// stand, in the pressure solve, for the preform continued behind the gate (ghost nodes, so that the
+// resin next to the gate has a full kernel support):
+//   constant velocity U: p_b = p_col + s_b (eps U / k - rho g.n), p_col one unknown per column, with the
+//     column's flux into the mold fixed at eps U w_col (uniform flux along the gate, like the buffer of
+//     the weakly compressible solver and the finite-volume oracle);
+//   constant pressure P: p_b = P + s_b (q_col / (k w_col) - rho g.n), the normal gradient from the
+//     column's flux of the previous step (the field is quasi-static: it changes by a Courant fraction
+//     of a spacing per step), and the buffer moves at q_col / (eps w_col).
+// s_b is the depth of the buffer particle behind the gate line, k = K / mu the mobility, n the inward
+// normal.
+#include <cstddef>
+#include <vector>
+
+#include "case/case.hpp"
+#include "geometry/mold.hpp"
+#include "geometry/seeding.hpp"
+#include "sph/particles.hpp"
+
+namespace lcmsph {
+
+struct GateColumn {
+  std::size_t gate = 0;     // index into the case's gates
+  Vec2 base;                // point of the column on the gate line (or circle)
+  Vec2 normal;              // unit, into the mold
+  double width = 0.0;       // the column's share of the gate's width, m
+  double velocity = 0.0;    // interstitial velocity of its buffer, m/s
+  double flux = 0.0;        // resin volume per unit depth and time into the mold (last solve), m^2/s
+  double pressure = 0.0;    // at the gate line, Pa relative to ambient (last solve, or imposed)
+};
+
+struct DarcyConversion {
+  std::size_t particles = 0;
+  double volume = 0.0;      // area of the particles that became resin, m^2
+};
+
+class DarcyGates {
+ public:
+  // `mobility` K / mu and `porosity` eps set the initial flux estimate of pressure gates (a front one
+  // spacing from the gate); `pressure_scale` is P - p_c of that estimate, per gate.
+  DarcyGates(const std::vector<Opening>& gates, const std::vector<GateSpec>& specs, const Lattice& lattice,
+             int layers, double mobility, double porosity, double capillary_pressure);
+
+  // Buffer particles (kind inlet, tag = column). Pressure-driven gates start with their first row
+  // already inside (it becomes resin at once): their flux needs resin to act on.
+  void seed(Particles& particles, double rest_density) const;
+  void advance(Particles& particles, double dt) const;                      // buffer at column velocity
+  DarcyConversion convert_and_refill(Particles& particles, double rest_density) const;
+
+  double depth(std::size_t column, Vec2 x) const;  // distance behind the gate line (> 0 in the buffer)
+  bool pressure_driven(std::size_t column) const { return specs_[columns_[column].gate].drive == GateDrive::pressure; }
+  const GateSpec& spec(std::size_t column) const { return specs_[columns_[column].gate]; }
+  const Opening& opening(std::size_t column) const { return gates_[columns_[column].gate]; }
+
+  std::vector<GateColumn>& columns() { return columns_; }
+  const std::vector<GateColumn>& columns() const { return columns_; }
+  std::size_t gate_count() const { return gates_.size(); }
+  std::vector<double> gate_pressures() const;   // width-weighted mean of the columns' pressures
+  std::vector<double> gate_flow_rates() const;  // sum of the columns' fluxes
+  // Sets each pressure column's buffer velocity from its flux (never backwards).
+  void update_velocities(double porosity);
+  double max_velocity() const;
+
+ private:
+  double buffer_area(std::size_t column, Vec2 x) const;  // the cell a buffer particle stands for
+
+  std::vector<Opening> gates_;
+  std::vector<GateSpec> specs_;
+  std::vector<GateColumn> columns_;
+  std::vector<int> layers_;  // per gate (a small hole holds fewer rings)
+  double dx_;
+};
+
+}  // namespace lcmsph

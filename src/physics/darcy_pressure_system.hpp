@@ -1,0 +1,58 @@
+#pragma once
+// The pressure equation of the Darcy limit, div(k (grad p - rho g)) = 0 with k = K / mu, on the
+// particles: the symmetric SPH Laplacian of Cummins & Rudman (1999) with a per-pair mobility,
+// written as fluxes between pairs of particles,
+//   Q_ij = g_ij [p_i - p_j - rho g.(x_i - x_j)],   g_ij = 2 kappa V_i V_j k_ij max(0, -W'(r_ij) / r_ij),
+// (resin volume per unit depth and time from i to j; k_ij the harmonic mean of k_i and k_j; kappa
+// normalises the kernel's second moment on the particle lattice to one, so that a uniform gradient G
+// carries exactly k G per unit width). The balance of each unknown is sum_j Q_ij = source_i, which is
+// the minimum of a quadratic energy: the matrix is symmetric positive definite and conjugate gradients
+// or algebraic multigrid solve it.
+// Who takes part: resin particles (unknowns); wall particles (unknowns, as the preform mirrored in the
+// wall: no wall-wall pairs and half the conductance to everything else, which makes a wall carry the
+// tangential flux of the missing half support and no normal flux); ghosts of the free surface and the
+// vents, and buffers of pressure gates (known values); buffers of constant-velocity gates (tied to their
+// column's unknown gate pressure, plus a known offset). See darcy_gates.hpp and darcy_ghosts.hpp.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Sparse>
+
+#include "geometry/vec2.hpp"
+#include "sph/kernel.hpp"
+#include "sph/neighbour_search.hpp"
+#include "sph/pair_kernels.hpp"
+#include "sph/particles.hpp"
+
+namespace lcmsph {
+
+// kappa: 1 / (sum over the lattice of spacing dx of dx^2 x^2 max(0, -W'(r) / r)).
+double laplacian_normalisation(const Kernel& kernel, double spacing);
+
+// sum over the lattice of spacing dx of dx^2 W(r), the kernel sum of resin at rest on it.
+double lattice_kernel_sum(const Kernel& kernel, double spacing);
+
+// p_i = x[unknown[i]] + offset[i] when unknown[i] >= 0, else offset[i].
+struct PressureRoles {
+  std::vector<int> unknown;
+  std::vector<double> offset;
+  std::vector<double> source;  // per unknown: the flux it must deliver (constant-velocity columns)
+  std::size_t unknowns = 0;
+};
+
+// g_ij for every list entry (CSR, aligned with lists.indices); 0 for pairs that take no part.
+void pair_conductances(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
+                       const std::vector<double>& mobility, double kappa, std::vector<double>& g);
+
+using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+// Assembles A x = b from the pairs (each once) whose ends are not both known.
+void assemble_pressure_system(const Particles& particles, const NeighbourLists& lists, const std::vector<double>& g,
+                              const PressureRoles& roles, Vec2 rho_g, PressureMatrix& A, Eigen::VectorXd& b);
+
+// Net flux out of the particles of `kind` (which must have neighbour lists) into all particles of other
+// kinds, summed per tag: for gate buffers (tag = column) the flux of each column into the mold.
+std::vector<double> flux_from_kind(const Particles& particles, const NeighbourLists& lists, const std::vector<double>& g,
+                                   Vec2 rho_g, ParticleKind kind, std::size_t tags);
+
+}  // namespace lcmsph

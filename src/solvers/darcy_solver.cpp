@@ -1,0 +1,326 @@
+#include "solvers/darcy_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "boundary/darcy_ghosts.hpp"
+#include "geometry/seeding.hpp"
+#include "physics/darcy_velocity.hpp"
+#include "physics/particle_shifting.hpp"
+
+namespace lcmsph {
+
+namespace {
+
+constexpr int kLeakCheckEvery = 20;    // steps between searches for resin that went through a wall
+constexpr int kFirstSolveIterations = 4;  // the ghosts' gradients start from rest: iterate them in
+
+}  // namespace
+
+DarcySolver::DarcySolver(const Case& c)
+    : mold_(c.mold, c.gates, c.vents),
+      derived_(derive_parameters(c, mold_)),
+      kernel_(c.sph.kernel, derived_.model.smoothing_length, 2),
+      gates_(mold_.gates(), c.gates, make_lattice(mold_, derived_.model.spacing), derived_.inlet_layers,
+             derived_.model.permeability / derived_.model.viscosity, derived_.model.porosity,
+             derived_.model.capillary_pressure) {
+  const ModelParameters& model = derived_.model;
+  const double dx = model.spacing;
+  capillary_pressure_ = model.capillary_pressure;
+  courant_ = c.darcy.courant;
+  shifting_ = c.darcy.shifting;
+  max_time_step_ = c.darcy.max_time_step;
+  end_time_ = c.simulation.end_time;
+  kappa_ = laplacian_normalisation(kernel_, dx);
+  lattice_density_ = lattice_kernel_sum(kernel_, dx);
+
+  const Lattice lattice = make_lattice(mold_, dx);
+  for (const Vec2& w : seed_wall_particles(mold_, lattice, derived_.wall_layers))
+    particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * dx * dx, ParticleKind::wall, -1);
+  gates_.seed(particles_, model.rest_density);
+  air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
+  const std::size_t expected = seed_cavity_nodes(mold_, lattice).size() + particles_.size();
+  linear_ = make_linear_solver(c.darcy.linear_solver, c.darcy.tolerance, expected);
+  handle_inflow_outflow();  // pressure gates start with a row of resin inside
+}
+
+void DarcySolver::assign_roles() {
+  const Particles& P = particles_;
+  const std::size_t n = P.size();
+  roles_.unknown.assign(n, -1);
+  roles_.offset.assign(n, 0.0);
+  std::size_t u = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool takes_part = P.kind[i] == ParticleKind::resin || (P.kind[i] == ParticleKind::wall && lists_.count(i) > 0);
+    if (takes_part) roles_.unknown[i] = static_cast<int>(u++);
+  }
+  // One unknown per constant-velocity column: its pressure at the gate line.
+  const std::vector<GateColumn>& columns = gates_.columns();
+  std::vector<int> column_unknown(columns.size(), -1);
+  roles_.source.assign(u, 0.0);
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (gates_.pressure_driven(k)) continue;
+    column_unknown[k] = static_cast<int>(u++);
+    roles_.source.push_back(columns[k].flux);  // eps U w_col
+  }
+  roles_.unknowns = u;
+
+  const ModelParameters& model = derived_.model;
+  const double mobility = model.permeability / model.viscosity;
+  const Vec2 rho_g = model.rest_density * model.gravity;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] == ParticleKind::air) {
+      roles_.offset[i] = P.p[i];
+    } else if (P.kind[i] == ParticleKind::inlet) {
+      const auto k = static_cast<std::size_t>(P.tag[i]);
+      const GateColumn& col = columns[k];
+      const double s = gates_.depth(k, {P.x[i], P.y[i]});
+      // The normal gradient behind the gate: -dp/dn = q / (k w) - rho g.n (Darcy), the column's flux q
+      // being imposed (velocity gates) or the last solve's (pressure gates).
+      const double slope = col.flux / (mobility * col.width) - dot(rho_g, col.normal);
+      roles_.unknown[i] = column_unknown[k];
+      roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
+    }
+  }
+}
+
+void DarcySolver::solve_pressure() {
+  Particles& P = particles_;
+  const ModelParameters& model = derived_.model;
+  const Vec2 rho_g = model.rest_density * model.gravity;
+  SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
+  set_surface_ghost_pressures(P, lists_, mold_, surface);
+  assign_roles();
+  assemble_pressure_system(P, lists_, conductance_, roles_, rho_g, matrix_, rhs_);
+
+  // Warm start from the last pressures (particles keep theirs; columns keep theirs).
+  solution_.resize(static_cast<Eigen::Index>(roles_.unknowns));
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (roles_.unknown[i] >= 0 && P.kind[i] != ParticleKind::inlet) solution_[roles_.unknown[i]] = P.p[i];
+  std::vector<GateColumn>& columns = gates_.columns();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == ParticleKind::inlet && roles_.unknown[i] >= 0)
+      solution_[roles_.unknown[i]] = columns[static_cast<std::size_t>(P.tag[i])].pressure;
+
+  last_solve_ = linear_->solve(matrix_, rhs_, solution_);
+  ++solves_;
+  iterations_ += last_solve_.iterations;
+  if (!last_solve_.converged)
+    failure_ = fmt::format("the pressure solve did not converge at t = {:.6g} s ({} iterations, relative residual "
+                           "{:.3g}, {})", time_, last_solve_.iterations, last_solve_.relative_residual,
+                           last_solve_.method);
+
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const int u = roles_.unknown[i];
+    P.p[i] = (u >= 0 ? solution_[u] : 0.0) + roles_.offset[i];
+    if (P.kind[i] == ParticleKind::inlet && u >= 0) columns[static_cast<std::size_t>(P.tag[i])].pressure = solution_[u];
+  }
+  const std::vector<double> flux = flux_from_kind(P, lists_, conductance_, rho_g, ParticleKind::inlet, columns.size());
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (gates_.pressure_driven(k)) columns[k].flux = flux[k];
+  gates_.update_velocities(model.porosity);
+}
+
+// Density invariance, the second step of Hu & Adams (2007)'s projection: the divergence-free velocity
+// keeps the particles' volumes only to the accuracy of the SPH divergence, and nothing in it undoes a
+// bunching once it has happened (the new rows at a gate, while the resin is thin, leave slower than the
+// buffer brings them, and a bunched region, conducting more, keeps the low gradient that bunched it).
+// So after each pressure solve the resin is displaced by d = -k grad phi, with phi from the same
+// operator, sum_j g_ij (phi_i - phi_j) = V_i (sigma_i / sigma_0 - 1): the displacement's divergence is
+// the particle's excess kernel-sum density sigma_i = sum_j V_j W_ij (over resin, walls, ghosts, buffers)
+// relative to the lattice's sigma_0, with phi = 0 at the front and vents and no displacement through
+// walls or constant-velocity gates. It is a geometric correction: it does not enter the pressure, which
+// stays that of the divergence-free flow (a density source in the pressure equation instead would turn
+// a mean density error delta into a gate-pressure error of order delta L / (U dt)).
+void DarcySolver::correct_density() {
+  Particles& P = particles_;
+  const std::size_t n = P.size();
+  Eigen::VectorXd excess = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(roles_.unknowns));
+  const double self = kernel_.value(0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    const double vi = P.m[i] / P.rho[i];
+    double sigma = vi * self;
+    bool at_surface = false;
+    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
+      const std::uint32_t j = lists_.indices[k];
+      sigma += P.m[j] / P.rho[j] * pair_kernels_.w[k];
+      at_surface = at_surface || (P.kind[j] == ParticleKind::air && pair_kernels_.w[k] != 0.0);
+    }
+    // Within a support of the front the ghosts' volumes are the air lattice's cloud-in-cell deposits,
+    // which smear the edge over a spacing: sigma there reads low or high by a few per cent depending on
+    // where the front is between two nodes, and correcting it would hold the front back. Those rows
+    // move only with the interior's displacement.
+    if (!at_surface) excess[roles_.unknown[i]] = vi * (sigma / lattice_density_ - 1.0);
+  }
+  if (excess.norm() == 0.0) return;
+  density_potential_.setZero(static_cast<Eigen::Index>(roles_.unknowns));
+  const LinearSolveReport report = linear_->solve(matrix_, excess, density_potential_);
+  iterations_ += report.iterations;
+  std::vector<double>& phi = scratch_field_;
+  phi.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (roles_.unknown[i] >= 0) phi[i] = density_potential_[roles_.unknown[i]];
+  corrected_gradients(P, lists_, pair_kernels_, phi, gradient_x_, gradient_y_);
+  const double cap = 0.25 * derived_.model.spacing;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    double dx = -mobility_[i] * gradient_x_[i], dy = -mobility_[i] * gradient_y_[i];
+    const double len = std::hypot(dx, dy);
+    if (len > cap) {
+      dx *= cap / len;
+      dy *= cap / len;
+    }
+    P.x[i] += dx;
+    P.y[i] += dy;
+  }
+}
+
+double DarcySolver::next_time_step(double max_speed) const {
+  const double speed = std::max(max_speed, gates_.max_velocity());
+  double dt = speed > 0.0 ? courant_ * kernel_.h() / speed : (max_time_step_ ? *max_time_step_ : 1e-3);
+  if (max_time_step_) dt = std::min(dt, *max_time_step_);
+  // Land on the end time instead of stepping past it.
+  const double left = end_time_ - time_;
+  if (left > 0.0 && dt > left) dt = left;
+  return dt;
+}
+
+void DarcySolver::step() {
+  Particles& P = particles_;
+  const ModelParameters& model = derived_.model;
+  const bool any_resin = std::any_of(P.kind.begin(), P.kind.end(), [](ParticleKind k) { return k == ParticleKind::resin; });
+  if (!any_resin) {  // only constant-velocity buffers before their first row enters
+    dt_ = next_time_step(0.0);
+    gates_.advance(P, dt_);
+    time_ += dt_;
+    ++steps_;
+    handle_inflow_outflow();
+    return;
+  }
+  air_.update(P, true);  // the cavity at a gate is the buffer's, never air
+  append_surface_ghosts(P, air_, mold_, kernel_.support(), model.rest_density, stamp_);
+
+  const std::size_t n = P.size();
+  NeighbourSearchOptions options;
+  options.radius = kernel_.support();
+  options.group.resize(n);
+  options.wants_list.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    options.group[i] = P.kind[i] == ParticleKind::wall ? 1 : 0;  // no wall-wall pairs
+    options.wants_list[i] = P.kind[i] == ParticleKind::air ? 0 : 1;
+  }
+  lists_ = find_neighbours(P.x, P.y, options);
+  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
+  mobility_.assign(n, model.permeability / model.viscosity);
+  pair_conductances(P, lists_, pair_kernels_, mobility_, kappa_, conductance_);
+
+  const Vec2 rho_g = model.rest_density * model.gravity;
+  double max_speed = 0.0;
+  const int iterations = first_solve_ ? kFirstSolveIterations : 1;
+  for (int it = 0; it < iterations; ++it) {
+    solve_pressure();
+    max_speed = darcy_velocities(P, lists_, pair_kernels_, mobility_, model.porosity, rho_g, gradient_x_, gradient_y_);
+  }
+  first_solve_ = false;
+  dt_ = next_time_step(max_speed);
+
+  if (shifting_ > 0.0) {
+    fields_.resize(n);
+    compute_shifting_gradient(P, lists_, pair_kernels_, air_, kernel_, fields_);
+    apply_particle_shifting(P, fields_, shifting_, kernel_.h(), dt_, 0.1 * model.spacing);
+  }
+  move_particles(dt_);
+  correct_density();  // on the kernels of the start of the step (the move is a Courant fraction of h)
+  remove_surface_ghosts(P);
+  time_ += dt_;
+  ++steps_;
+  handle_inflow_outflow();
+}
+
+void DarcySolver::move_particles(double dt) {
+  Particles& P = particles_;
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    P.x[i] += P.vx[i] * dt;
+    P.y[i] += P.vy[i] * dt;
+  }
+  gates_.advance(P, dt);
+}
+
+void DarcySolver::handle_inflow_outflow() {
+  Particles& P = particles_;
+  const DarcyConversion converted = gates_.convert_and_refill(P, derived_.model.rest_density);
+  injected_volume_ += converted.volume;
+  remove_vented_resin(P, mold_.vents(), derived_.model.spacing, outflow_);
+  if (steps_ % kLeakCheckEvery == 0) remove_leaked_resin(P, mold_, 0.25 * derived_.model.spacing, outflow_);
+}
+
+std::string DarcySolver::check_health(double) const {
+  if (!failure_.empty()) return failure_;
+  const Particles& P = particles_;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    if (!std::isfinite(P.x[i]) || !std::isfinite(P.y[i]) || !std::isfinite(P.vx[i]) || !std::isfinite(P.vy[i]) ||
+        !std::isfinite(P.p[i]))
+      return fmt::format("non-finite state of a resin particle at t = {:.6g} s", time_);
+  }
+  return {};
+}
+
+FlowDiagnostics DarcySolver::diagnostics() const {
+  const Particles& P = particles_;
+  FlowDiagnostics d;
+  d.time = time_;
+  const double half = 0.5 * derived_.model.spacing;
+  d.front_xmin = d.front_ymin = 1e300;
+  d.front_xmax = d.front_ymax = -1e300;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    ++d.resin_particles;
+    d.resin_volume += P.m[i] / P.rho[i];
+    d.front_xmin = std::min(d.front_xmin, P.x[i] - half);
+    d.front_xmax = std::max(d.front_xmax, P.x[i] + half);
+    d.front_ymin = std::min(d.front_ymin, P.y[i] - half);
+    d.front_ymax = std::max(d.front_ymax, P.y[i] + half);
+    d.max_speed = std::max(d.max_speed, std::hypot(P.vx[i], P.vy[i]));
+  }
+  if (d.resin_particles == 0) d.front_xmin = d.front_xmax = d.front_ymin = d.front_ymax = std::nan("");
+  d.filled_fraction = d.resin_volume / derived_.cavity_area;
+  d.gate_pressures = gates_.gate_pressures();
+  d.gate_flow_rates = gates_.gate_flow_rates();
+  d.injected_volume = injected_volume_;
+  d.vented_volume = outflow_.vented_volume;
+  d.total_particles = P.size();
+  d.leaked_particles = outflow_.leaked_particles;
+  d.last_leak = outflow_.last_leak;
+  return d;
+}
+
+double DarcySolver::filled_fraction() const {
+  const Particles& P = particles_;
+  double volume = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == ParticleKind::resin) volume += P.m[i] / P.rho[i];
+  return volume / derived_.cavity_area;
+}
+
+nlohmann::json DarcySolver::summary_json() const {
+  return {{"solver", "darcy"},
+          {"linear_solver", linear_->name()},
+          {"pressure_solves", solves_},
+          {"mean_linear_iterations", solves_ > 0 ? static_cast<double>(iterations_) / solves_ : 0.0},
+          {"courant", courant_}};
+}
+
+void DarcySolver::restore(const Particles& state, double time, long long steps) {
+  particles_ = state;
+  time_ = time;
+  steps_ = steps;
+  failure_.clear();
+}
+
+}  // namespace lcmsph

@@ -1,0 +1,90 @@
+#pragma once
+// The Darcy-projection solver (simulation.solver = "darcy"): the filling of the Darcy limit, in which
+// the resin's inertia and viscous shear are negligible against the preform's drag (Re << 1; the drag
+// relaxes the velocity in rho K / (eps mu), tens of microseconds), so the pressure is quasi-static
+// and incompressible: each step solves div(k (grad p - rho g)) = 0 over the resin with p = p_c at the
+// front, 0 at vents, the gates' flux or pressure and no flux through walls, then moves the particles
+// with v = -(k / eps)(grad p - rho g). No sound waves: the step is limited only by how far the front
+// may move, dt = C h / |v|max, some thousand times the weakly compressible solver's.
+// Units of the step: ghosts (boundary/darcy_ghosts), gate columns (boundary/darcy_gates), the pressure
+// system (physics/darcy_pressure_system), the velocity (physics/darcy_velocity), the linear solver
+// (solvers/linear_solver), particle shifting (physics/particle_shifting).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "boundary/air_lattice.hpp"
+#include "boundary/darcy_gates.hpp"
+#include "boundary/vent_outflow.hpp"
+#include "physics/darcy_pressure_system.hpp"
+#include "physics/flow_fields.hpp"
+#include "solvers/fill_solver.hpp"
+#include "solvers/linear_solver.hpp"
+#include "sph/kernel.hpp"
+#include "sph/neighbour_search.hpp"
+#include "sph/pair_kernels.hpp"
+
+namespace lcmsph {
+
+class DarcySolver final : public FillSolver {
+ public:
+  explicit DarcySolver(const Case& c);
+
+  void step() override;
+  std::string check_health(double density_limit) const override;
+
+  double time() const override { return time_; }
+  long long steps() const override { return steps_; }
+  double time_step() const override { return dt_; }
+  const Particles& particles() const override { return particles_; }
+  const Mold& mold() const override { return mold_; }
+  const DerivedParameters& derived() const override { return derived_; }
+  FlowDiagnostics diagnostics() const override;
+  double filled_fraction() const override;
+  double output_pressure_datum() const override { return 0.0; }  // pressures are gauge (ambient = 0)
+  nlohmann::json summary_json() const override;
+  void restore(const Particles& state, double time, long long steps) override;
+
+  const DarcyGates& gates() const { return gates_; }
+  const LinearSolveReport& last_solve() const { return last_solve_; }
+
+ private:
+  void solve_pressure();       // with the ghosts in place and the lists built
+  void assign_roles();
+  void correct_density();
+  double next_time_step(double max_speed) const;
+  void move_particles(double dt);
+  void handle_inflow_outflow();
+
+  Mold mold_;
+  DerivedParameters derived_;
+  Kernel kernel_;
+  DarcyGates gates_;
+  AirLattice air_;
+  Particles particles_;        // walls first (never moved or removed), then gate buffers and resin
+  NeighbourLists lists_;
+  PairKernels pair_kernels_;
+  FlowFields fields_;          // particle shifting's scratch
+  std::vector<double> mobility_, conductance_;
+  PressureRoles roles_;
+  PressureMatrix matrix_;
+  Eigen::VectorXd rhs_, solution_, density_potential_;
+  std::vector<double> gradient_x_, gradient_y_, scratch_field_;
+  std::unique_ptr<PressureLinearSolver> linear_;
+  LinearSolveReport last_solve_;
+  std::vector<std::uint8_t> stamp_;
+  OutflowTotals outflow_;
+  double kappa_ = 1.0;
+  double lattice_density_ = 1.0;  // sum over the lattice of dx^2 W: sigma of resin at rest
+
+  double capillary_pressure_ = 0.0;
+  double courant_ = 0.25, shifting_ = 0.0, end_time_ = 0.0;
+  std::optional<double> max_time_step_;
+  double dt_ = 0.0, time_ = 0.0;
+  long long steps_ = 0, solves_ = 0, iterations_ = 0;
+  bool first_solve_ = true;
+  std::string failure_;
+  double injected_volume_ = 0.0;
+};
+
+}  // namespace lcmsph
