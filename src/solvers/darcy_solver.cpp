@@ -69,6 +69,12 @@ void DarcySolver::assign_roles() {
   const ModelParameters& model = derived_.model;
   const double mobility = model.permeability / model.viscosity;
   const Vec2 rho_g = model.rest_density * model.gravity;
+  // Pressure gates continue the resin's field behind the line with the gate's mean gradient of the last
+  // solve: a column's own flux would feed back on itself (a column that took more would steepen its
+  // ghosts and take more still), the gate's mean only through the front's distance, weakly.
+  const std::vector<double> gate_flux = gates_.gate_flow_rates();
+  std::vector<double> gate_width(gates_.gate_count(), 0.0);
+  for (const GateColumn& col : columns) gate_width[col.gate] += col.width;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == ParticleKind::air) {
       roles_.offset[i] = P.p[i];
@@ -78,7 +84,8 @@ void DarcySolver::assign_roles() {
       const double s = gates_.depth(k, {P.x[i], P.y[i]});
       // The normal gradient behind the gate: -dp/dn = q / (k w) - rho g.n (Darcy), the column's flux q
       // being imposed (velocity gates) or the last solve's (pressure gates).
-      const double slope = col.flux / (mobility * col.width) - dot(rho_g, col.normal);
+      const double flux_per_width = gates_.pressure_driven(k) ? gate_flux[col.gate] / gate_width[col.gate] : col.flux / col.width;
+      const double slope = flux_per_width / mobility - dot(rho_g, col.normal);
       roles_.unknown[i] = column_unknown[k];
       roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
     }
