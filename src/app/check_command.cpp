@@ -1,24 +1,74 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "app/commands.hpp"
 #include "app/load_validated_case.hpp"
+#include "geometry/seeding.hpp"
 #include "solvers/wcsph_solver.hpp"
 
 namespace lcmsph::app {
 
+namespace {
+
+struct Seeded {
+  DerivedParameters derived;
+  std::size_t walls = 0, buffer = 0;
+};
+
+// The weakly compressible solver seeds its own walls and gate buffers: count what it will run with.
+Seeded seed_wcsph(const Case& c) {
+  const WcsphSolver solver(c);  // runs nothing
+  Seeded s{solver.derived()};
+  for (ParticleKind k : solver.particles().kind) (k == ParticleKind::wall ? s.walls : s.buffer) += 1;
+  return s;
+}
+
+// For the Darcy solver, the same seeding functions count the walls and the gate buffers (rings for a
+// hole gate).
+Seeded seed_darcy(const Case& c) {
+  const Mold mold(c.mold, c.gates, c.vents);
+  Seeded s{derive_parameters(c, mold)};
+  const Lattice lattice = make_lattice(mold, c.sph.spacing);
+  s.walls = seed_wall_particles(mold, lattice, s.derived.wall_layers).size();
+  for (const Opening& g : mold.gates()) s.buffer += seed_gate_buffer(g, lattice, s.derived.inlet_layers).size();
+  return s;
+}
+
+void print_gates(const Case& c) {
+  for (const GateSpec& g : c.gates) {
+    const std::string drive = g.drive == GateDrive::pressure
+                                  ? fmt::format("pressure {:.4g} Pa (relative to ambient)", g.pressure)
+                                  : fmt::format("velocity {:.4g} m/s", g.velocity);
+    std::string place;
+    if (g.hole >= 0) {
+      const Circle& hole = c.mold.circle_holes.at(static_cast<std::size_t>(g.hole));
+      place = fmt::format("round circle hole '{}' (r = {:.4g} m, w = 2 pi r = {:.4g} m)", hole.name, hole.radius,
+                          2.0 * std::numbers::pi * hole.radius);
+    } else {
+      place = fmt::format("on the outline (w = {:.4g} m)", std::hypot(g.to.x - g.from.x, g.to.y - g.from.y));
+    }
+    fmt::print("  {:<19}{}, {}\n", fmt::format("gate '{}'", g.name), drive, place);
+  }
+}
+
+}  // namespace
+
 int check_command(const std::string& case_file, const std::vector<std::string>& overrides) {
   const std::optional<Case> c = load_validated_case(case_file, overrides);
   if (!c) return 2;
-  const WcsphSolver solver(*c);  // seeds walls and gate buffers; runs nothing
-  const DerivedParameters& d = solver.derived();
+  const bool darcy = c->simulation.solver == "darcy";
+  const Seeded seeded = darcy ? seed_darcy(*c) : seed_wcsph(*c);
+  const DerivedParameters& d = seeded.derived;
   const ModelParameters& m = d.model;
-  std::size_t walls = 0, inlet = 0;
-  for (ParticleKind k : solver.particles().kind) (k == ParticleKind::wall ? walls : inlet) += 1;
+  const std::size_t walls = seeded.walls, inlet = seeded.buffer;
   const double resin_full = d.cavity_area / (m.spacing * m.spacing);
 
   fmt::print("case {}: valid\n", case_file);
+  fmt::print("  solver             {}\n", darcy ? "darcy (Darcy projection: one pressure solve per step)"
+                                              : "wcsph (weakly compressible SPH)");
+  print_gates(*c);
   fmt::print("  particles          {} wall, {} gate buffer, about {:.0f} resin when full ({} in all)\n", walls, inlet,
              resin_full, walls + inlet + static_cast<std::size_t>(resin_full));
   fmt::print("  spacing dx         {:.4g} m; smoothing length h = {:.4g} m ({:.3g} dx), support {:.4g} m\n", m.spacing,
@@ -26,16 +76,35 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("  kernel moment      {:.4f} on the lattice (pressure gradient scaled by {:.4f})\n", d.gradient_moment,
              m.gradient_correction);
   fmt::print("  wall layers        {}; gate buffer layers {}\n", d.wall_layers, d.inlet_layers);
-  fmt::print("  sound speed c_s    {:.4g} m/s ({})\n", m.sound_speed, d.sound_speed_source);
-  fmt::print("  time step dt       {:.4g} s (limited by {}); Darcy relaxation time {:.3g} s\n", d.time_step,
-             d.time_step_limit, d.darcy_relaxation_time);
-  fmt::print("  steps to end time  {} (end time {:.4g} s)\n", d.steps_to_end, c->simulation.end_time);
-  fmt::print("  cavity area        {:.6g} m^2; fill rate sum(U w) {:.6g} m^2/s\n", d.cavity_area, d.fill_rate);
-  fmt::print("  fill time          >= {:.4g} s (A / sum(U w), without venting loss)\n", d.fill_time_lower_bound);
-  fmt::print("  flow length L      {:.4g} m; Darcy pressure scale eps U mu L / K = {:.4g} Pa\n", d.flow_length,
-             d.darcy_pressure_scale);
-  fmt::print("  Reynolds number    {:.3g} (rho eps U sqrt(K) / mu, U = {:.4g} m/s)\n", d.reynolds_number,
-             d.max_gate_velocity);
+  if (darcy) {
+    // No sound speed: the Darcy solver is incompressible; its step follows the largest speed.
+    fmt::print("  time step dt       about {:.4g} s (darcy.courant h / U{}); the solver follows the largest "
+               "speed\n", d.darcy_time_step, c->darcy.max_time_step ? ", at most darcy.max_time_step" : "");
+    const auto steps = static_cast<long long>(std::ceil(c->simulation.end_time / d.darcy_time_step));
+    fmt::print("  steps to end time  about {} (end time {:.4g} s)\n", steps, c->simulation.end_time);
+  } else {
+    fmt::print("  sound speed c_s    {:.4g} m/s ({})\n", m.sound_speed, d.sound_speed_source);
+    fmt::print("  time step dt       {:.4g} s (limited by {}); Darcy relaxation time {:.3g} s\n", d.time_step,
+               d.time_step_limit, d.darcy_relaxation_time);
+    fmt::print("  steps to end time  {} (end time {:.4g} s)\n", d.steps_to_end, c->simulation.end_time);
+  }
+  if (d.has_pressure_gates) {
+    fmt::print("  cavity area        {:.6g} m^2; fill rate {:.6g} m^2/s (U w per velocity gate, "
+               "2 K (P - p_c) A / (eps mu L^2) per pressure gate)\n", d.cavity_area, d.fill_rate);
+    fmt::print("  fill time          about {:.4g} s (an estimate: one pressure gate alone fills in "
+               "eps mu L^2 / (2 K (P - p_c)), the 1D fill over L)\n", d.fill_time_lower_bound);
+    fmt::print("  flow length L      {:.4g} m; Darcy pressure scale {:.4g} Pa (P - p_c, or eps U mu L / K for a "
+               "velocity gate)\n", d.flow_length, d.darcy_pressure_scale);
+    fmt::print("  Reynolds number    {:.3g} (rho eps U sqrt(K) / mu, U = {:.4g} m/s; for a pressure gate "
+               "K (P - p_c) / (eps mu L), the front speed at L)\n", d.reynolds_number, d.max_gate_velocity);
+  } else {
+    fmt::print("  cavity area        {:.6g} m^2; fill rate sum(U w) {:.6g} m^2/s\n", d.cavity_area, d.fill_rate);
+    fmt::print("  fill time          >= {:.4g} s (A / sum(U w), without venting loss)\n", d.fill_time_lower_bound);
+    fmt::print("  flow length L      {:.4g} m; Darcy pressure scale eps U mu L / K = {:.4g} Pa\n", d.flow_length,
+               d.darcy_pressure_scale);
+    fmt::print("  Reynolds number    {:.3g} (rho eps U sqrt(K) / mu, U = {:.4g} m/s)\n", d.reynolds_number,
+               d.max_gate_velocity);
+  }
   fmt::print("  pore radius r_c    {:.4g} m (eq. 4, sqrt(8 K / eps))\n", d.pore_radius);
   if (c->resin.surface_tension > 0.0) {
     fmt::print("  capillary number   {:.3g} (mu U / gamma)\n", d.capillary_number);
@@ -49,7 +118,7 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("  capillary p_c      {:.4g} Pa{}\n", m.capillary_pressure,
              c->capillary.mode == CapillaryMode::off ? " (capillary.pressure = \"off\")"
              : c->capillary.mode == CapillaryMode::automatic ? " (eqs. 3-4)" : " (imposed)");
-  if (m.capillary_pressure != 0.0) {
+  if (!darcy && m.capillary_pressure != 0.0) {  // capillary.method is the weakly compressible solver's
     if (c->capillary.method == CapillaryMethod::background)
       fmt::print("  capillary method   background: solver pressure measured from p_c, no CSF force needed\n");
     else

@@ -25,7 +25,9 @@ unsigned line_of_key(const std::string& path, const std::string& key) {
       for (const toml::value& entry : toml::find<toml::array>(root, head))
         if (entry.is_table() && entry.contains("name") && entry.at("name").is_string() &&
             entry.at("name").as_string().str == tail)
-          return line(entry.contains("from") ? entry.at("from") : entry);
+          return line(entry.contains("from")   ? entry.at("from")
+                      : entry.contains("hole") ? entry.at("hole")  // a gate round a hole
+                                               : entry);
       return 0;
     }
     if (root.contains(head) && root.at(head).is_table() && root.at(head).contains(tail))

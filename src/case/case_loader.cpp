@@ -13,6 +13,7 @@
 #include "case/overrides.hpp"
 #include "case/table_reader.hpp"
 #include "case/toml_writer.hpp"
+#include "physics/capillary_csf.hpp"
 
 namespace lcmsph {
 namespace {
@@ -70,6 +71,18 @@ void reject_unknown_top_level_entries(const TableReader& root) {
   root.fail(*unknown, "unknown top-level key" + case_detail::did_you_mean(*unknown, tables));
 }
 
+// p_c relative to ambient, the pressure at the front (eqs. 3-4 for "auto"), whatever the method.
+double front_pressure(const Case& c) {
+  switch (c.capillary.mode) {
+    case CapillaryMode::off: return 0.0;
+    case CapillaryMode::fixed: return c.capillary.pressure;
+    case CapillaryMode::automatic:
+      return capillary_pressure_from_pores(c.resin.surface_tension, c.resin.contact_angle_deg,
+                                           c.preform.permeability, c.preform.porosity);
+  }
+  return 0.0;
+}
+
 Case read_case(const TomlValue& tree, const std::string& name) {
   const TableReader root(&tree, "", name);
   reject_unknown_top_level_entries(root);
@@ -80,8 +93,12 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.preform = case_detail::read_preform(root.table("preform"));
   result.capillary = case_detail::read_capillary(root.table("capillary"), result.resin);
   result.sph = case_detail::read_sph(root.table("sph"));
-  result.mold = case_detail::read_mold(root.table("mold"));
-  auto openings = case_detail::read_openings(root);
+  result.darcy = case_detail::read_darcy(root.table("darcy"));
+  case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));
+  result.mold = std::move(mold.geometry);
+  const case_detail::GateContext gate_context{std::move(mold.named_holes), result.simulation.solver,
+                                              front_pressure(result)};
+  auto openings = case_detail::read_openings(root, gate_context);
   result.gates = std::move(openings.gates);
   result.vents = std::move(openings.vents);
   result.output = case_detail::read_output(root.table("output"));

@@ -2,6 +2,7 @@
 // One reader per section of the case file: checked TOML table -> plain settings of case.hpp.
 // Each rejects keys its table does not define, then reads and range-checks every value.
 // Internal to src/case.
+#include <string>
 #include <vector>
 
 #include "case/case.hpp"
@@ -16,16 +17,35 @@ PreformProperties read_preform(const TableReader& preform);
 // The resin is needed because "auto" derives the pressure from its surface tension.
 CapillarySettings read_capillary(const TableReader& capillary, const ResinProperties& resin);
 SphSettings read_sph(const TableReader& sph);
+DarcySettings read_darcy(const TableReader& darcy);
 OutputSettings read_output(const TableReader& output);
 
 // geometry_readers.cpp
-MoldGeometry read_mold(const TableReader& mold);
+
+// A named [[mold.hole]] entry. Circles and polygons are stored apart in MoldGeometry, so a gate that
+// names a hole needs to know which kind it is and where it went.
+struct NamedHole {
+  std::string name;
+  int circle = -1;  // index into MoldGeometry::circle_holes; -1 for a polygon hole
+};
+struct MoldSection {
+  MoldGeometry geometry;
+  std::vector<NamedHole> named_holes;  // only the holes that have a name, in file order
+};
+MoldSection read_mold(const TableReader& mold);
+
+// What reading the gates needs from the rest of the case.
+struct GateContext {
+  std::vector<NamedHole> holes;  // for hole = "NAME"
+  std::string solver;            // simulation.solver: "wcsph" allows constant-velocity outline gates only
+  double front_pressure = 0.0;   // p_c, Pa: a pressure gate must push harder than the front pulls back
+};
 
 struct Openings {
   std::vector<GateSpec> gates;
   std::vector<VentSpec> vents;
 };
 // Reads [[gate]] and [[vent]] from the top level together: their names must be unique across both.
-Openings read_openings(const TableReader& root);
+Openings read_openings(const TableReader& root, const GateContext& context);
 
 }  // namespace lcmsph::case_detail

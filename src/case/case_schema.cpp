@@ -19,9 +19,10 @@ const std::vector<TableSchema>& all_tables() {
        false,
        {"spacing", "smoothing_ratio", "kernel", "max_density_variation", "sound_speed", "time_step", "cfl",
         "darcy", "viscosity", "wall_layers", "shifting"}},
+      {"darcy", false, {"courant", "linear_solver", "tolerance", "shifting", "max_time_step"}},
       {"mold", false, {"outline", "hole"}},
-      {"mold.hole", true, {"centre", "center", "radius", "points"}},
-      {"gate", true, {"name", "from", "to", "velocity"}},
+      {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
+      {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure"}},
       {"vent", true, {"name", "from", "to"}},
       {"output", false, {"snapshots", "snapshot_interval"}},
   };

@@ -9,19 +9,52 @@
 
 #include "case/case_readers.hpp"
 #include "case/case_schema.hpp"
+#include "case/did_you_mean.hpp"
 
 namespace lcmsph::case_detail {
 namespace {
 
-void read_hole(const TableReader& hole, MoldGeometry& mold) {
+bool is_valid_name(std::string_view name) {
+  const auto allowed = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  };
+  return !name.empty() && std::all_of(name.begin(), name.end(), allowed);
+}
+
+std::string checked_name(const TableReader& entry) {
+  std::string name = entry.string("name");
+  if (!is_valid_name(name)) {
+    entry.fail("name",
+               fmt::format("\"{}\" is not a valid name, use only letters, digits, '_' and '-'", name));
+  }
+  return name;
+}
+
+// The optional name of a hole, by which a gate can run round it; "" when it has none. Holes have
+// their own names: a gate "port" round the hole "port" is fine.
+std::string read_hole_name(const TableReader& hole, const std::vector<NamedHole>& named) {
+  if (hole.find("name") == nullptr) return {};
+  std::string name = checked_name(hole);
+  const auto same = [&](const NamedHole& h) { return h.name == name; };
+  if (std::any_of(named.begin(), named.end(), same)) {
+    hole.fail("name", fmt::format("duplicate name '{}', names must be unique among holes", name));
+  }
+  return name;
+}
+
+void read_hole(const TableReader& hole, MoldSection& mold) {
   hole.reject_unknown_keys(schema_keys("mold.hole"));
+  MoldGeometry& geometry = mold.geometry;
   const bool has_points = hole.find("points") != nullptr;
   const bool has_circle = hole.find("centre") || hole.find("center") || hole.find("radius");
   if (has_points && has_circle) {
     hole.fail("points", "give either centre and radius (a circle) or points (a polygon), not both");
   }
   if (has_points) {
-    mold.polygon_holes.push_back(Polygon{hole.polygon("points")});
+    geometry.polygon_holes.push_back(Polygon{hole.polygon("points")});
+    if (std::string name = read_hole_name(hole, mold.named_holes); !name.empty()) {
+      mold.named_holes.push_back({std::move(name), -1});
+    }
     return;
   }
   if (!has_circle) hole.fail_table("a hole needs either centre and radius (a circle) or points (a polygon)");
@@ -32,14 +65,11 @@ void read_hole(const TableReader& hole, MoldGeometry& mold) {
   Circle circle;
   circle.centre = hole.point(centre_key);
   circle.radius = hole.number("radius", Interval::positive());
-  mold.circle_holes.push_back(circle);
-}
-
-bool is_valid_name(std::string_view name) {
-  const auto allowed = [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  };
-  return !name.empty() && std::all_of(name.begin(), name.end(), allowed);
+  circle.name = read_hole_name(hole, mold.named_holes);
+  if (!circle.name.empty()) {
+    mold.named_holes.push_back({circle.name, static_cast<int>(geometry.circle_holes.size())});
+  }
+  geometry.circle_holes.push_back(circle);
 }
 
 // A gate or vent is named "gate.NAME" in messages once it has a usable name, the same form --set
@@ -53,25 +83,94 @@ TableReader labelled_by_name(const TableReader& entry, std::string_view kind) {
 }
 
 std::string read_unique_name(const TableReader& entry, std::set<std::string>& names_taken) {
-  std::string name = entry.string("name");
-  if (!is_valid_name(name)) {
-    entry.fail("name",
-               fmt::format("\"{}\" is not a valid name, use only letters, digits, '_' and '-'", name));
-  }
+  std::string name = checked_name(entry);
   if (!names_taken.insert(name).second) {
     entry.fail("name", fmt::format("duplicate name '{}', names must be unique among gates and vents", name));
   }
   return name;
 }
 
-GateSpec read_gate(const TableReader& entry, std::set<std::string>& names_taken) {
+// hole = "NAME": the index of that circle hole.
+int read_gate_hole(const TableReader& gate, const std::vector<NamedHole>& holes) {
+  const std::string name = gate.string("hole");
+  const auto found =
+      std::find_if(holes.begin(), holes.end(), [&](const NamedHole& h) { return h.name == name; });
+  if (found == holes.end()) {
+    std::vector<std::string> names;
+    for (const NamedHole& h : holes) names.push_back(h.name);
+    const std::string known = names.empty() ? std::string("no [[mold.hole]] has a name")
+                                            : fmt::format("holes: '{}'", fmt::join(names, "', '"));
+    gate.fail("hole", fmt::format("no [[mold.hole]] named '{}'{} ({})", name, did_you_mean(name, names), known));
+  }
+  if (found->circle < 0) {
+    gate.fail("hole", fmt::format("'{}' is a polygon hole: gates round polygon holes are not supported; use a "
+                                  "circle hole",
+                                  name));
+  }
+  return found->circle;
+}
+
+// Where the resin comes in: a segment of the outline, or the whole boundary of a circle hole.
+void read_gate_place(const TableReader& gate, const GateContext& context, GateSpec& spec) {
+  const bool on_outline = gate.find("from") || gate.find("to");
+  const bool round_hole = gate.find("hole") != nullptr;
+  if (on_outline && round_hole) {
+    gate.fail("hole", "give either from and to (a segment of the outline) or hole (a circle hole), not both");
+  }
+  if (!round_hole) {
+    if (!on_outline) {
+      gate.fail_table("a gate needs either from and to (a segment of the outline) or hole = \"NAME\" (the "
+                      "whole boundary of a named circle hole)");
+    }
+    spec.from = gate.point("from");
+    spec.to = gate.point("to");
+    return;
+  }
+  spec.hole = read_gate_hole(gate, context.holes);
+  if (context.solver == "wcsph") {
+    gate.fail("hole", "gates round a hole need simulation.solver = \"darcy\" (the weakly compressible solver "
+                      "has constant-velocity gates on the outline only)");
+  }
+}
+
+// How the resin is driven in: exactly one of a constant velocity or a constant pressure.
+void read_gate_drive(const TableReader& gate, const GateContext& context, GateSpec& spec) {
+  const bool has_velocity = gate.find("velocity") != nullptr;
+  const bool has_pressure = gate.find("pressure") != nullptr;
+  if (has_velocity && has_pressure) {
+    gate.fail("pressure", "give either velocity (a constant-velocity gate) or pressure (a constant-pressure "
+                          "gate), not both");
+  }
+  if (!has_pressure) {
+    if (!has_velocity) {
+      gate.fail("velocity", "required key is missing: give velocity (m/s, a constant-velocity gate) or "
+                            "pressure (Pa relative to ambient, a constant-pressure gate)");
+    }
+    spec.drive = GateDrive::velocity;
+    spec.velocity = gate.number("velocity", Interval::positive());
+    return;
+  }
+  spec.drive = GateDrive::pressure;
+  spec.pressure = gate.number("pressure", Interval::positive());
+  if (context.solver == "wcsph") {
+    gate.fail("pressure", "pressure-driven gates need simulation.solver = \"darcy\" (the weakly compressible "
+                          "solver has constant-velocity gates on the outline only)");
+  }
+  // The front sits at p_c: with p_c >= P (a non-wetting resin) nothing would ever come in.
+  if (spec.pressure <= context.front_pressure) {
+    gate.fail("pressure", fmt::format("must be > the capillary pressure at the front, p_c = {:.6g} Pa, got {}: "
+                                      "the resin would not come in",
+                                      context.front_pressure, spec.pressure));
+  }
+}
+
+GateSpec read_gate(const TableReader& entry, const GateContext& context, std::set<std::string>& names_taken) {
   const TableReader gate = labelled_by_name(entry, "gate");
   gate.reject_unknown_keys(schema_keys("gate"));
   GateSpec spec;
   spec.name = read_unique_name(gate, names_taken);
-  spec.from = gate.point("from");
-  spec.to = gate.point("to");
-  spec.velocity = gate.number("velocity", Interval::positive());
+  read_gate_place(gate, context, spec);
+  read_gate_drive(gate, context, spec);
   return spec;
 }
 
@@ -87,19 +186,19 @@ VentSpec read_vent(const TableReader& entry, std::set<std::string>& names_taken)
 
 }  // namespace
 
-MoldGeometry read_mold(const TableReader& mold) {
+MoldSection read_mold(const TableReader& mold) {
   mold.reject_unknown_keys(schema_keys("mold"));
-  MoldGeometry geometry;
-  geometry.outline.points = mold.polygon("outline");
-  for (const TableReader& hole : mold.array_of_tables("hole")) read_hole(hole, geometry);
-  return geometry;
+  MoldSection section;
+  section.geometry.outline.points = mold.polygon("outline");
+  for (const TableReader& hole : mold.array_of_tables("hole")) read_hole(hole, section);
+  return section;
 }
 
-Openings read_openings(const TableReader& root) {
+Openings read_openings(const TableReader& root, const GateContext& context) {
   std::set<std::string> names_taken;
   Openings openings;
   for (const TableReader& entry : root.array_of_tables("gate")) {
-    openings.gates.push_back(read_gate(entry, names_taken));
+    openings.gates.push_back(read_gate(entry, context, names_taken));
   }
   if (openings.gates.empty()) root.fail("gate", "at least one [[gate]] is required");
   for (const TableReader& entry : root.array_of_tables("vent")) {

@@ -1,4 +1,5 @@
-// Readers of the non-geometric sections: [simulation], [resin], [preform], [capillary], [sph], [output].
+// Readers of the non-geometric sections: [simulation], [resin], [preform], [capillary], [sph], [darcy],
+// [output].
 #include <fmt/format.h>
 
 #include "case/case_readers.hpp"
@@ -11,7 +12,8 @@ namespace lcmsph::case_detail {
 SimulationSettings read_simulation(const TableReader& simulation) {
   simulation.reject_unknown_keys(schema_keys("simulation"));
   SimulationSettings settings;
-  settings.solver = simulation.choice_or<std::string>("solver", {{"wcsph", "wcsph"}}, settings.solver);
+  settings.solver =
+      simulation.choice_or<std::string>("solver", {{"wcsph", "wcsph"}, {"darcy", "darcy"}}, settings.solver);
   settings.dimension = simulation.integer_or("dimension", settings.dimension, 1);
   if (settings.dimension != 2) {
     simulation.fail("dimension", fmt::format("only 2 is supported for now, got {}", settings.dimension));
@@ -113,6 +115,22 @@ SphSettings read_sph(const TableReader& sph) {
       settings.viscosity);
   settings.wall_layers = sph.integer_or("wall_layers", settings.wall_layers, 0);
   settings.shifting = sph.number_or("shifting", settings.shifting, Interval::closed(0.0, 20.0));
+  return settings;
+}
+
+// Read whatever the solver: a case can switch solvers with --set simulation.solver=... and keep its table.
+DarcySettings read_darcy(const TableReader& darcy) {
+  darcy.reject_unknown_keys(schema_keys("darcy"));
+  DarcySettings settings;
+  settings.courant = darcy.number_or("courant", settings.courant, Interval::open_closed(0.0, 1.0));
+  settings.linear_solver = darcy.choice_or<LinearSolverKind>(
+      "linear_solver",
+      {{"auto", LinearSolverKind::automatic}, {"cg", LinearSolverKind::cg}, {"amg", LinearSolverKind::amg}},
+      settings.linear_solver);
+  // Looser than 1e-2 and the pressure, hence the front speed, is off by more than the discretisation.
+  settings.tolerance = darcy.number_or("tolerance", settings.tolerance, Interval::open_closed(0.0, 1e-2));
+  settings.shifting = darcy.number_or("shifting", settings.shifting, Interval::closed(0.0, 10.0));
+  settings.max_time_step = darcy.optional_number("max_time_step", Interval::positive());
   return settings;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "geometry/polygon.hpp"
 
@@ -35,7 +36,9 @@ Mold::Mold(const MoldGeometry& geometry, const std::vector<GateSpec>& gates,
   }
   lower_ = bounding_lower(outline_);
   upper_ = bounding_upper(outline_);
-  for (const GateSpec& g : gates) gates_.push_back(make_opening(g.name, g.from, g.to));
+  for (const GateSpec& g : gates) {
+    gates_.push_back(g.hole >= 0 ? make_hole_opening(g.name, g.hole) : make_opening(g.name, g.from, g.to));
+  }
   for (const VentSpec& v : vents) vents_.push_back(make_opening(v.name, v.from, v.to));
 }
 
@@ -48,6 +51,24 @@ Opening Mold::make_opening(const std::string& name, Vec2 from, Vec2 to) const {
   Vec2 normal = left_perpendicular(tangent);
   if (dot(normal, outline_inward_normal_near(from, to)) < 0.0) normal = -1.0 * normal;
   return {name, from, to, tangent, normal, width};
+}
+
+// The whole boundary of circle hole `hole`. from = to is one point on the circle so that code that
+// only looks at segments sees a zero-length one there, never garbage; tangent and normal stay zero.
+Opening Mold::make_hole_opening(const std::string& name, int hole) const {
+  if (hole >= static_cast<int>(circle_holes_.size())) {
+    throw std::invalid_argument("gate '" + name + "' names circle hole " + std::to_string(hole) +
+                                ", which does not exist");
+  }
+  const Circle& c = circle_holes_[static_cast<std::size_t>(hole)];
+  Opening o;
+  o.name = name;
+  o.from = o.to = c.centre + Vec2{c.radius, 0.0};
+  o.width = 2.0 * std::numbers::pi * c.radius;
+  o.circle_hole = hole;
+  o.centre = c.centre;
+  o.radius = c.radius;
+  return o;
 }
 
 // Inward unit normal of the outline edge closest to the segment [from, to] (the edge it lies on
@@ -97,6 +118,12 @@ int Mold::region_of(const std::vector<Opening>& openings, Vec2 p, double depth) 
   // Cheap strip tests first; the point-in-cavity test runs only for candidates.
   for (std::size_t i = 0; i < openings.size(); ++i) {
     const Opening& o = openings[i];
+    if (o.is_circle()) {
+      // Inside the hole (outside the cavity by construction), within `depth` of its boundary.
+      const double behind = o.radius - norm(p - o.centre);
+      if (behind >= 0.0 && behind <= depth) return static_cast<int>(i);
+      continue;
+    }
     const double along = dot(p - o.from, o.tangent);
     const double behind = -dot(p - o.from, o.inward_normal);
     if (along < 0.0 || along > o.width || behind < 0.0 || behind > depth) continue;
@@ -111,15 +138,24 @@ int Mold::vent_region(Vec2 p, double depth) const { return region_of(vents_, p, 
 double Mold::max_flow_length() const {
   if (gates_.empty()) return norm(upper_ - lower_);
   // Far points of the cavity: every polygon vertex, and for a circle the point opposite the
-  // gate, at (distance to centre + radius), which is exact for a segment.
+  // gate, at (distance to centre + radius), which is exact for a segment and for a circle gate (the
+  // distance to a circle gate is |q - centre| - radius, convex, so its maximum on a polygon is at a
+  // vertex too).
   double longest = 0.0;
   for (const Opening& g : gates_) {
-    auto reach = [&](Vec2 q) { return distance_point_segment(q, g.from, g.to); };
+    auto reach = [&](Vec2 q) {
+      return g.is_circle() ? std::max(0.0, norm(q - g.centre) - g.radius)
+                           : distance_point_segment(q, g.from, g.to);
+    };
     for (const Vec2 q : outline_.points) longest = std::max(longest, reach(q));
     for (const Polygon& hole : polygon_holes_) {
       for (const Vec2 q : hole.points) longest = std::max(longest, reach(q));
     }
-    for (const Circle& c : circle_holes_) longest = std::max(longest, reach(c.centre) + c.radius);
+    for (std::size_t k = 0; k < circle_holes_.size(); ++k) {
+      if (static_cast<int>(k) == g.circle_hole) continue;  // the gate itself: no way to go
+      const Circle& c = circle_holes_[k];
+      longest = std::max(longest, reach(c.centre) + c.radius);
+    }
   }
   return longest;
 }

@@ -49,6 +49,7 @@ struct OpeningInput {
   std::string label;  // "gate 'inlet'"
   Vec2 from, to;
   bool is_gate = false;
+  int circle_hole = -1;  // >= 0: a gate round the whole of this circle hole (from, to unused)
 };
 
 class GeometryChecker {
@@ -88,7 +89,8 @@ class GeometryChecker {
   }
 
   std::string circle_hole_text(std::size_t i) const {
-    return fmt::format("circle hole {} (centre {}, radius {:g})", i, point_text(circles_[i].centre),
+    const std::string name = circles_[i].name.empty() ? "" : fmt::format(" '{}'", circles_[i].name);
+    return fmt::format("circle hole {}{} (centre {}, radius {:g})", i, name, point_text(circles_[i].centre),
                        circles_[i].radius);
   }
 
@@ -210,10 +212,35 @@ class GeometryChecker {
     return best;
   }
 
+  // A gate round a circle hole: the hole must exist, be sound, and feed one gate only (two gates on
+  // one boundary would share their inflow).
+  void check_hole_gate(std::size_t i) {
+    const OpeningInput& o = openings_[i];
+    const auto hole = static_cast<std::size_t>(o.circle_hole);
+    if (hole >= circles_.size()) {
+      add(o.key, fmt::format("{} runs round circle hole {}, which does not exist ({} circle hole(s))", o.label,
+                             o.circle_hole, circles_.size()));
+      return;
+    }
+    if (!circle_ok_[hole]) return;  // the hole's own message says what is wrong
+    for (std::size_t j = 0; j < i; ++j) {
+      if (opening_ok_[j] && openings_[j].circle_hole == o.circle_hole) {
+        add(o.key, fmt::format("{} runs round {}, which is already the boundary of {}; a hole can be the "
+                               "gate of one gate only", o.label, circle_hole_text(hole), openings_[j].label));
+        return;
+      }
+    }
+    opening_ok_[i] = true;
+  }
+
   void check_openings() {
     opening_ok_.assign(openings_.size(), false);
     for (std::size_t i = 0; i < openings_.size(); ++i) {
       const OpeningInput& o = openings_[i];
+      if (o.circle_hole >= 0) {
+        check_hole_gate(i);
+        continue;
+      }
       const double width = norm(o.to - o.from);
       if (width <= tol_) {
         add(o.key, fmt::format("{} has zero length (from {} to {})", o.label, point_text(o.from),
@@ -232,7 +259,9 @@ class GeometryChecker {
     }
     for (std::size_t i = 0; i < openings_.size(); ++i) {
       for (std::size_t j = i + 1; j < openings_.size(); ++j) {
-        if (opening_ok_[i] && opening_ok_[j] && openings_overlap(openings_[i], openings_[j])) {
+        // A hole gate's circle lies clear of the outline (check_circle_holes), so of everything else.
+        const bool segments = openings_[i].circle_hole < 0 && openings_[j].circle_hole < 0;
+        if (segments && opening_ok_[i] && opening_ok_[j] && openings_overlap(openings_[i], openings_[j])) {
           add(openings_[j].key, fmt::format("{} overlaps {}", openings_[j].label, openings_[i].label));
         }
       }
@@ -259,6 +288,18 @@ class GeometryChecker {
     for (std::size_t i = 0; i < openings_.size(); ++i) {
       const OpeningInput& o = openings_[i];
       if (!opening_ok_[i]) continue;
+      if (o.circle_hole >= 0) {
+        // Buffer rings go inside the hole at radii r - (l + 1/2) dx: two spacings keep the first two
+        // rings at a radius of dx / 2 or more, so that they are rings and not a point.
+        const Circle& c = circles_[static_cast<std::size_t>(o.circle_hole)];
+        if (c.radius < 2.0 * spacing_) {
+          add(o.key, fmt::format("{} runs round {}, whose radius is less than 2 particle spacings ({:g} m): "
+                                 "refine sph.spacing or enlarge the hole",
+                                 o.label, circle_hole_text(static_cast<std::size_t>(o.circle_hole)),
+                                 2.0 * spacing_));
+        }
+        continue;
+      }
       // A gate needs at least two particles across to push resin in with a sensible profile; a
       // vent at least one lattice node in its opening or nothing can leave through it.
       const double needed = (o.is_gate ? 2.0 : 1.0) * spacing_;
@@ -313,7 +354,7 @@ std::vector<GeometryProblem> check_geometry(const MoldGeometry& geometry,
                                             const std::vector<VentSpec>& vents, double spacing) {
   std::vector<OpeningInput> openings;
   for (const GateSpec& g : gates) {
-    openings.push_back({"gate." + g.name, fmt::format("gate '{}'", g.name), g.from, g.to, true});
+    openings.push_back({"gate." + g.name, fmt::format("gate '{}'", g.name), g.from, g.to, true, g.hole});
   }
   for (const VentSpec& v : vents) {
     openings.push_back({"vent." + v.name, fmt::format("vent '{}'", v.name), v.from, v.to, false});

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "geometry/polygon.hpp"
@@ -58,6 +59,11 @@ const Circle* circle_hole_containing(const Mold& mold, Vec2 p) {
   return nullptr;
 }
 
+bool is_gate_hole(const Mold& mold, std::size_t circle) {
+  return std::any_of(mold.gates().begin(), mold.gates().end(),
+                     [&](const Opening& g) { return g.circle_hole == static_cast<int>(circle); });
+}
+
 // Whether lattice node p (outside the cavity) is a wall particle.
 bool is_wall_node(const Mold& mold, Vec2 p, double band, CircleWalls circles) {
   if (const Circle* c = circle_hole_containing(mold, p)) {
@@ -110,7 +116,9 @@ PhaseCollector boundary_phases(const Mold& mold, double dx) {
   PhaseCollector phases{mold.lower(), dx, {}, {}};
   phases.add_polygon(mold.outline());
   for (const Polygon& hole : mold.polygon_holes()) phases.add_polygon(hole);
-  for (const Opening& o : mold.gates()) phases.add_segment(o.from, o.to, true);
+  for (const Opening& o : mold.gates()) {
+    if (!o.is_circle()) phases.add_segment(o.from, o.to, true);  // a hole gate has no end points
+  }
   for (const Opening& o : mold.vents()) phases.add_segment(o.from, o.to, true);
   return phases;
 }
@@ -187,8 +195,9 @@ std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, 
     walls.push_back(p);
   });
   if (circles == CircleWalls::rings) {
-    for (const Circle& c : mold.circle_holes()) {
-      const std::vector<Vec2> ring = circle_ring_particles(c, dx, layers);
+    for (std::size_t k = 0; k < mold.circle_holes().size(); ++k) {
+      if (is_gate_hole(mold, k)) continue;  // an opening: its rings are the gate's buffer
+      const std::vector<Vec2> ring = circle_ring_particles(mold.circle_holes()[k], dx, layers);
       walls.insert(walls.end(), ring.begin(), ring.end());
     }
   }
@@ -262,11 +271,35 @@ std::vector<Vec2> buffer_rows(const Opening& gate, const GateRow& row, double dx
 }  // namespace
 
 std::vector<Vec2> seed_gate_buffer(const Opening& gate, double dx, int layers) {
+  if (gate.is_circle()) return seed_circle_gate_buffer(gate, dx, layers);
   return buffer_rows(gate, gate_row(gate, dx), dx, layers);
 }
 
 std::vector<Vec2> seed_gate_buffer(const Opening& gate, const Lattice& lattice, int layers) {
+  if (gate.is_circle()) return seed_circle_gate_buffer(gate, lattice.spacing, layers);
   return buffer_rows(gate, gate_row(gate, lattice), lattice.spacing, layers);
+}
+
+std::vector<Vec2> seed_circle_gate_buffer(const Opening& gate, double dx, int layers) {
+  if (!gate.is_circle()) {
+    throw std::invalid_argument("seed_circle_gate_buffer: gate '" + gate.name + "' is a segment");
+  }
+  // The same rings as the walls of a circle hole that is no gate: the buffer then stands where the
+  // wall would, and the lattice nodes of the cavity around it see the same neighbourhood.
+  return circle_ring_particles(Circle{gate.centre, gate.radius, gate.name}, dx, layers);
+}
+
+double gate_depth(const Opening& gate, Vec2 p) {
+  if (gate.is_circle()) return gate.radius - norm(p - gate.centre);
+  return -dot(p - gate.from, gate.inward_normal);
+}
+
+Vec2 gate_inward_normal(const Opening& gate, Vec2 p) {
+  if (!gate.is_circle()) return gate.inward_normal;
+  const Vec2 r = p - gate.centre;
+  const double length = norm(r);
+  // At the centre every direction is as good; a fixed one keeps the result deterministic.
+  return length > 0.0 ? (1.0 / length) * r : Vec2{1.0, 0.0};
 }
 
 }  // namespace lcmsph

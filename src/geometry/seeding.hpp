@@ -25,7 +25,7 @@ struct Lattice {
 // 1e-9 dx, so rounding noise cannot matter; the nodes go in the middle of the largest gap between
 // the phases, going round [0, dx). Of equal gaps the one whose middle is nearest dx/2 wins, then the
 // lower middle. No axis-parallel lines on an axis: nodes at phase dx/2. origin = lower corner +
-// offset, offset in [0, dx) per axis. Slanted edges and circles do not take part.
+// offset, offset in [0, dx) per axis. Slanted edges, circles and gates round them do not take part.
 // Consequences: an outline and holes whose axis-parallel edges all lie on multiples of dx from the
 // lower corner (e.g. an axis-aligned rectangle of whole spacings) give origin = lower corner exactly,
 // nodes half a spacing from every edge; the comb of case 2 (edges on whole and half millimetres,
@@ -46,7 +46,9 @@ enum class CircleWalls {
 // edge, except those in the opening region of a gate or a vent (depth (layers + 1) spacings): those
 // are openings. The band is measured in the max-norm, so that corners are filled with full squares
 // of nodes and no resin can leak through a corner; it contains the Euclidean band
-// (distance_to_boundary <= layers * dx). Circle holes get circle_ring_particles() by default.
+// (distance_to_boundary <= layers * dx). Circle holes get circle_ring_particles() by default. A
+// circle hole that is a gate gets no walls at all: it is an opening, filled by
+// seed_circle_gate_buffer().
 // layers == 0 gives no walls; throws std::invalid_argument if layers < 0.
 std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, int layers,
                                       CircleWalls circles = CircleWalls::rings);
@@ -59,8 +61,8 @@ std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, 
 // dx apart radially), and at least dx / 2 from any point outside the circle.
 std::vector<Vec2> circle_ring_particles(const Circle& hole, double dx, int layers);
 
-// One row of gate buffer particles on the gate line: from + (k + 0.5) * row_spacing * tangent,
-// k = 0..n-1, n = max(1, round(width / dx)), row_spacing = width / n. The caller offsets a row to
+// One row of gate buffer particles on the gate line (segment gates only): from + (k + 0.5) *
+// row_spacing * tangent, k = 0..n-1, n = max(1, round(width / dx)), row_spacing = width / n. The caller offsets a row to
 // depth d behind the gate by -d * inward_normal.
 struct GateRow {
   std::vector<Vec2> points;
@@ -78,8 +80,25 @@ GateRow gate_row(const Opening& gate, double dx);
 GateRow gate_row(const Opening& gate, const Lattice& lattice);
 
 // The full inflow buffer of one gate: `layers` rows at depths (l + 0.5) dx, l = 0..layers-1,
-// behind the gate line, row by row starting nearest the gate.
+// behind the gate line, row by row starting nearest the gate. A gate round a circle hole gets
+// seed_circle_gate_buffer(gate, dx, layers) from both.
 std::vector<Vec2> seed_gate_buffer(const Opening& gate, double dx, int layers);
 std::vector<Vec2> seed_gate_buffer(const Opening& gate, const Lattice& lattice, int layers);  // rows of gate_row(gate, lattice)
+
+// The inflow buffer (or ghost layer) of a gate round a circle hole: `layers` rings inside the hole
+// at radii radius - (l + 0.5) dx, l = 0..layers-1, ring by ring from the gate inwards, i.e. exactly
+// circle_ring_particles() of the hole (same point counts, turns and centre point; rings at radius
+// <= 0 are left out). Throws std::invalid_argument for a segment gate.
+std::vector<Vec2> seed_circle_gate_buffer(const Opening& gate, double dx, int layers);
+
+// How far p lies behind the gate, outside the cavity: > 0 behind it, < 0 in front of it (in the
+// cavity side). Segment: -dot(p - from, inward_normal), the distance behind the gate line; circle:
+// radius - |p - centre|, the depth inside the hole.
+double gate_depth(const Opening& gate, Vec2 p);
+
+// The unit normal of the gate pointing into the cavity, at (or opposite) p: the segment's
+// inward_normal, or for a circle gate the radial direction (p - centre) / |p - centre|, (1, 0) at the
+// centre itself.
+Vec2 gate_inward_normal(const Opening& gate, Vec2 p);
 
 }  // namespace lcmsph

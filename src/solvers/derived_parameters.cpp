@@ -61,6 +61,29 @@ void choose_sound_speed(const Case& c, DerivedParameters& d) {
   d.sound_speed_source = best->name;
 }
 
+// Velocity scale and fill rate of each gate; the rates add. A velocity gate U of width w (2 pi r for a
+// hole gate) wets U w of area per unit time. A pressure gate P has no fixed speed: the 1D Darcy front
+// at x moves at K (P - p_c) / (eps mu x) (the front sits at p_c), so it reaches the flow length L at
+// t_P = eps mu L^2 / (2 K (P - p_c)), moving then at K (P - p_c) / (eps mu L). That end speed is its
+// velocity scale, and A / t_P its fill rate, so that one pressure gate alone gives the fill time t_P.
+void estimate_fill(const Case& c, const Mold& mold, DerivedParameters& d) {
+  const ModelParameters& m = d.model;
+  const double L = d.flow_length;
+  for (std::size_t i = 0; i < c.gates.size(); ++i) {
+    const GateSpec& g = c.gates[i];
+    if (g.drive == GateDrive::velocity) {
+      d.max_gate_velocity = std::max(d.max_gate_velocity, g.velocity);
+      d.fill_rate += g.velocity * mold.gates().at(i).width;
+      continue;
+    }
+    d.has_pressure_gates = true;
+    const double drive = g.pressure - m.capillary_pressure;  // > 0: checked when the case is read
+    d.max_gate_velocity = std::max(d.max_gate_velocity, drive / (m.darcy_coefficient() * L));
+    d.fill_rate += d.cavity_area * 2.0 * drive / (m.darcy_coefficient() * L * L);
+  }
+  d.fill_time_lower_bound = d.cavity_area / d.fill_rate;
+}
+
 void choose_time_step(const Case& c, DerivedParameters& d) {
   if (c.sph.time_step) {
     d.time_step = *c.sph.time_step;
@@ -110,13 +133,9 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
   d.wall_layers = c.sph.wall_layers > 0 ? c.sph.wall_layers : cover;
   d.inlet_layers = cover + 1;
 
-  for (const GateSpec& g : c.gates) {
-    d.max_gate_velocity = std::max(d.max_gate_velocity, g.velocity);
-    d.fill_rate += g.velocity * norm(g.to - g.from);
-  }
   d.flow_length = mold.max_flow_length();
   d.cavity_area = mold.cavity_area();
-  d.fill_time_lower_bound = d.cavity_area / d.fill_rate;
+  estimate_fill(c, mold, d);
   d.darcy_pressure_scale = m.darcy_coefficient() * d.max_gate_velocity * d.flow_length;
   d.darcy_relaxation_time = c.resin.density / m.darcy_coefficient();
 
@@ -130,6 +149,8 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
 
   choose_sound_speed(c, d);
   choose_time_step(c, d);
+  const double courant_step = c.darcy.courant * m.smoothing_length / d.max_gate_velocity;
+  d.darcy_time_step = c.darcy.max_time_step ? std::min(courant_step, *c.darcy.max_time_step) : courant_step;
   d.steps_to_end = static_cast<long long>(std::ceil(c.simulation.end_time / d.time_step));
   return d;
 }

@@ -68,6 +68,22 @@ const std::vector<BadInput>& bad_inputs() {
        {"to = [0.0, 0.004, 0.0]"}, {"[x, y]"}},
       {"duplicate_name", "bad/duplicate_name.toml", {}, "name", {"name = \"inlet\""}, {"duplicate"}},
       {"no_gate", "bad/no_gate.toml", {}, "gate", {}, {"at least one [[gate]]"}},
+      // gates: how they drive (velocity or pressure) and where they are (outline or hole)
+      {"gate_velocity_and_pressure", "bad/gate_velocity_and_pressure.toml", {}, "gate.inlet.pressure",
+       {"pressure = 1e5"}, {"not both"}},
+      {"gate_without_drive", "bad/gate_without_drive.toml", {}, "gate.inlet.velocity", {"[[gate]]"},
+       {"velocity", "pressure"}},
+      {"gate_hole_unknown", "bad/gate_hole_unknown.toml", {}, "gate.inlet.hole", {"hole = \"port\""},
+       {"no [[mold.hole]] named 'port'"}},
+      {"gate_hole_polygon", "bad/gate_hole_polygon.toml", {}, "gate.inlet.hole", {"hole = \"insert\""},
+       {"gates round polygon holes are not supported; use a circle hole"}},
+      {"pressure_gate_with_wcsph", "bad/pressure_gate_with_wcsph.toml", {}, "gate.inlet.pressure",
+       {"pressure = 1e5"}, {"simulation.solver = \"darcy\""}},
+      // [darcy]
+      {"darcy_courant_out_of_range", "bad/darcy_courant_out_of_range.toml", {}, "darcy.courant",
+       {"courant = 1.5"}, {"(0, 1]", "1.5"}},
+      {"darcy_unknown_key", "bad/darcy_unknown_key.toml", {}, "darcy.courrant", {"courrant ="},
+       {"unknown key", "did you mean 'courant'"}},
       // The parser's message names no key; the line is what the user needs.
       {"toml_syntax_error", "bad/toml_syntax_error.toml", {}, "", {"outline ="}, {"syntax error"}},
       // --- geometry (checked after loading) -------------------------------------------------------
@@ -81,6 +97,8 @@ const std::vector<BadInput>& bad_inputs() {
        {"[[gate]]", "from = [0.0, 0.001]", "to = [0.0, 0.0025]"}, {"sph.spacing"}},
       {"vent_overlaps_gate", "bad/vent_overlaps_gate.toml", {}, "vent.outlet",
        {"[[vent]]", "from = [0.0, 0.001]", "to = [0.0, 0.003]"}, {"overlaps gate 'inlet'"}},
+      {"hole_gate_too_small", "bad/hole_gate_too_small.toml", {}, "gate.inlet", {"hole = \"port\""},
+       {"less than 2 particle spacings", "sph.spacing"}},
       // --- the command line -----------------------------------------------------------------------
       {"bad_set_key", "strip_short.toml", {"resin.viscocity=0.2"}, "resin.viscocity", {},
        {"--set resin.viscocity=0.2", "did you mean 'resin.viscosity'"}, false},

@@ -103,6 +103,27 @@ TEST(Cli, CheckPrintsDerivedNumbers) {
   EXPECT_NE(r.output.find("sound speed"), std::string::npos) << r.output;
 }
 
+// A pressure gate round a circle hole, for the Darcy solver: check names the solver and the gate's
+// pressure (not a velocity), and gives the 1D fill estimate, not a lower bound.
+TEST(Cli, CheckPrintsTheSolverAndTheGatePressure) {
+  const CommandResult r = run_lcmsph({"check", std::string(LCMSPH_TEST_DATA) + "/darcy_port.toml"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* text : {"solver             darcy", "gate 'inject'", "pressure 1e+05 Pa",
+                           "round circle hole 'port'", "fill time          about", "an estimate"}) {
+    EXPECT_NE(r.output.find(text), std::string::npos) << "no '" << text << "' in:\n" << r.output;
+  }
+  const auto gate_line = r.output.find("gate 'inject'");
+  ASSERT_NE(gate_line, std::string::npos);
+  const std::string gate = r.output.substr(gate_line, r.output.find('\n', gate_line) - gate_line);
+  EXPECT_EQ(gate.find("velocity"), std::string::npos) << gate;
+  EXPECT_EQ(r.output.find("nan"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("inf"), std::string::npos) << r.output;
+  // The weakly compressible strip says which solver it is too.
+  const CommandResult strip = run_lcmsph({"check", kStripShort});
+  EXPECT_NE(strip.output.find("solver             wcsph"), std::string::npos) << strip.output;
+  EXPECT_NE(strip.output.find("velocity 0.1 m/s"), std::string::npos) << strip.output;
+}
+
 TEST(Cli, ShippedExamplesAreValid) {
   for (const char* name : {"strip_1d_u005.toml", "strip_1d_u01.toml"}) {
     const CommandResult r = run_lcmsph({"check", std::string(LCMSPH_EXAMPLES) + "/validation/" + name});

@@ -181,11 +181,14 @@ std::string describe(const Case& c) {
   text += "outline " + polygon(c.mold.outline) + "\n";
   for (const auto& hole : c.mold.polygon_holes) text += "polygon hole " + polygon(hole) + "\n";
   for (const auto& hole : c.mold.circle_holes) {
-    text += fmt::format("circle hole {} {}\n", point(hole.centre), hole.radius);
+    text += fmt::format("circle hole {} {} '{}'\n", point(hole.centre), hole.radius, hole.name);
   }
   for (const auto& g : c.gates) {
-    text += fmt::format("gate {} {} {} {}\n", g.name, point(g.from), point(g.to), g.velocity);
+    text += fmt::format("gate {} {} {} hole {} drive {} {} {}\n", g.name, point(g.from), point(g.to), g.hole,
+                        static_cast<int>(g.drive), g.velocity, g.pressure);
   }
+  text += fmt::format("darcy {} {} {} {} {}\n", c.darcy.courant, static_cast<int>(c.darcy.linear_solver),
+                      c.darcy.tolerance, c.darcy.shifting, optional(c.darcy.max_time_step));
   for (const auto& v : c.vents) text += fmt::format("vent {} {} {}\n", v.name, point(v.from), point(v.to));
   text += fmt::format("output {} {}\n", c.output.snapshots, c.output.snapshot_interval);
   return text;
@@ -450,7 +453,14 @@ const std::vector<MalformedLine> kMalformedLines = {
      "case.toml:{}: key 'output.snapshot_interval': must be >= 0"},
     // enumerations
     {"solver = \"wcsph\"", "solver = \"isph\"",
-     "case.toml:{}: key 'simulation.solver': unknown value \"isph\", accepted values: \"wcsph\""},
+     "case.toml:{}: key 'simulation.solver': unknown value \"isph\", accepted values: \"wcsph\", \"darcy\""},
+    {"solver = \"wcsph\"", "solver = \"darcey\"",
+     "case.toml:{}: key 'simulation.solver': unknown value \"darcey\", accepted values: \"wcsph\", \"darcy\", "
+     "did you mean 'darcy'?"},
+    // what the weakly compressible solver cannot do
+    {"velocity = 0.1", "pressure = 1e5",
+     "case.toml:{}: key 'gate.inlet.pressure': pressure-driven gates need simulation.solver = \"darcy\" (the "
+     "weakly compressible solver has constant-velocity gates on the outline only)"},
     {"dimension = 2", "dimension = 3",
      "case.toml:{}: key 'simulation.dimension': only 2 is supported for now, got 3"},
     {"kernel = \"wendland_c2\"", "kernel = \"quartc\"",
@@ -493,6 +503,240 @@ TEST(CaseLoader, MalformedLinesAreReportedWithFileLineAndKey) {
         << "\n  got:      " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The Darcy solver's case: [darcy], named holes, a pressure gate round a circle hole.
+
+// Holes: an unnamed circle, a named polygon, then the named circle "port", which is circle hole 1.
+constexpr std::string_view kDarcyCase = R"([simulation]
+solver = "darcy"
+end_time = 10
+output_interval = 0.5
+
+[resin]
+viscosity = 0.1
+density = 1100
+
+[preform]
+porosity = 0.5
+permeability = 1e-10
+
+[sph]
+spacing = 0.001
+
+[darcy]
+courant = 0.4
+linear_solver = "amg"
+tolerance = 1e-6
+shifting = 1.5
+max_time_step = 0.01
+
+[mold]
+outline = [[0.0, 0.0], [0.1, 0.0], [0.1, 0.06], [0.0, 0.06]]
+
+[[mold.hole]]
+centre = [0.02, 0.03]
+radius = 0.003
+
+[[mold.hole]]
+name = "insert"
+points = [[0.08, 0.01], [0.09, 0.01], [0.085, 0.02]]
+
+[[mold.hole]]
+name = "port"
+centre = [0.05, 0.03]
+radius = 0.004
+
+[[gate]]
+name = "centre"
+hole = "port"
+pressure = 2e5
+
+[[gate]]
+name = "edge"
+from = [0.0, 0.0]
+to = [0.0, 0.02]
+velocity = 0.01
+
+[[vent]]
+name = "out"
+from = [0.1, 0.0]
+to = [0.1, 0.06]
+)";
+
+TEST(CaseLoader, DarcyCaseFillsEveryField) {
+  const Case c = load_case_from_string(std::string(kDarcyCase), "darcy.toml");
+  EXPECT_EQ(c.simulation.solver, "darcy");
+  EXPECT_EQ(c.darcy.courant, 0.4);
+  EXPECT_EQ(c.darcy.linear_solver, LinearSolverKind::amg);
+  EXPECT_EQ(c.darcy.tolerance, 1e-6);
+  EXPECT_EQ(c.darcy.shifting, 1.5);
+  EXPECT_EQ(c.darcy.max_time_step, 0.01);
+  ASSERT_EQ(c.mold.circle_holes.size(), 2u);
+  EXPECT_EQ(c.mold.circle_holes[0].name, "");
+  EXPECT_EQ(c.mold.circle_holes[1].name, "port");
+  EXPECT_EQ(c.mold.polygon_holes.size(), 1u);
+  ASSERT_EQ(c.gates.size(), 2u);
+  EXPECT_EQ(c.gates[0].hole, 1);  // the second circle, though the third hole
+  EXPECT_EQ(c.gates[0].drive, GateDrive::pressure);
+  EXPECT_EQ(c.gates[0].pressure, 2e5);
+  EXPECT_EQ(c.gates[1].hole, -1);
+  EXPECT_EQ(c.gates[1].drive, GateDrive::velocity);
+  EXPECT_EQ(c.gates[1].velocity, 0.01);
+  EXPECT_EQ(c.gates[1].to.y, 0.02);
+}
+
+TEST(CaseLoader, DarcyTableDefaults) {
+  const Case c = load_case_from_string(std::string(kMinimalCase), "minimal.toml", {"simulation.solver=darcy"});
+  EXPECT_EQ(c.simulation.solver, "darcy");
+  EXPECT_EQ(c.darcy.courant, 0.25);
+  EXPECT_EQ(c.darcy.linear_solver, LinearSolverKind::automatic);
+  EXPECT_EQ(c.darcy.tolerance, 1e-8);
+  EXPECT_EQ(c.darcy.shifting, 0.5);
+  EXPECT_FALSE(c.darcy.max_time_step.has_value());
+  EXPECT_EQ(c.gates.at(0).drive, GateDrive::velocity);
+  EXPECT_EQ(c.gates.at(0).hole, -1);
+  // [darcy] is read whatever the solver, so that a case can switch with --set simulation.solver.
+  const Case w = load_case_from_string(std::string(kMinimalCase) + "\n[darcy]\ncourant = 0.5\n", "w.toml");
+  EXPECT_EQ(w.darcy.courant, 0.5);
+}
+
+TEST(CaseLoader, DarcyCaseWritesBackToTheSameCase) {
+  const Case first = load_case_from_string(std::string(kDarcyCase), "case.toml");
+  const Case second = load_case_from_string(first.toml_text, "case.toml");
+  EXPECT_EQ(describe(second), describe(first)) << first.toml_text;
+  EXPECT_EQ(second.toml_text, first.toml_text);
+  // Documented order: [darcy] after [sph], before [mold].
+  EXPECT_LT(first.toml_text.find("[sph]"), first.toml_text.find("[darcy]"));
+  EXPECT_LT(first.toml_text.find("[darcy]"), first.toml_text.find("[mold]"));
+  EXPECT_NE(first.toml_text.find("hole = \"port\""), std::string::npos) << first.toml_text;
+}
+
+TEST(CaseLoader, OverridesSetDarcyKeysAndGateDrives) {
+  const Case c = load_case_from_string(
+      std::string(kDarcyCase), "darcy.toml",
+      {"darcy.courant=0.1", "darcy.linear_solver=cg", "darcy.max_time_step=1e-3", "gate.centre.pressure=3e5"});
+  EXPECT_EQ(c.darcy.courant, 0.1);
+  EXPECT_EQ(c.darcy.linear_solver, LinearSolverKind::cg);
+  EXPECT_EQ(c.darcy.max_time_step, 1e-3);
+  EXPECT_EQ(c.gates.at(0).pressure, 3e5);
+  // A table the file lacks is created, as for the others.
+  const Case m = load_case_from_string(std::string(kMinimalCase), "minimal.toml", {"darcy.tolerance=1e-4"});
+  EXPECT_EQ(m.darcy.tolerance, 1e-4);
+}
+
+// As kMalformedLines, on the Darcy case; "{}" is the line of `anchor` in the text as changed (the
+// replacement's first line when anchor is empty), since some replacements add lines.
+const std::vector<MalformedLine> kMalformedDarcyLines = {
+    // the drive: exactly one of velocity and pressure
+    {"velocity = 0.01", "velocity = 0.01\npressure = 1e5",
+     "case.toml:{}: key 'gate.edge.pressure': give either velocity (a constant-velocity gate) or pressure (a "
+     "constant-pressure gate), not both",
+     "pressure = 1e5"},
+    {"pressure = 2e5", "",
+     "case.toml:{}: key 'gate.centre.velocity': required key is missing: give velocity (m/s, a constant-velocity "
+     "gate) or pressure (Pa relative to ambient, a constant-pressure gate)",
+     "[[gate]]"},
+    {"pressure = 2e5", "pressure = -1", "case.toml:{}: key 'gate.centre.pressure': must be > 0, got -1"},
+    {"pressure = 2e5", "pressure = 0", "case.toml:{}: key 'gate.centre.pressure': must be > 0, got 0"},
+    {"pressure = 2e5", "pressure = nan",
+     "case.toml:{}: key 'gate.centre.pressure': expected a finite number, found nan"},
+    {"pressure = 2e5", "pressure = \"high\"",
+     "case.toml:{}: key 'gate.centre.pressure': expected a number, found a string (\"high\")"},
+    // the place: exactly one of from + to and hole
+    {"hole = \"port\"", "hole = \"port\"\nfrom = [0.0, 0.04]",
+     "case.toml:{}: key 'gate.centre.hole': give either from and to (a segment of the outline) or hole (a circle "
+     "hole), not both",
+     "hole = \"port\""},
+    {"hole = \"port\"", "",
+     "case.toml:{}: key 'gate.centre': a gate needs either from and to (a segment of the outline) or hole = "
+     "\"NAME\" (the whole boundary of a named circle hole)",
+     "[[gate]]"},
+    {"hole = \"port\"", "hole = \"prot\"",
+     "case.toml:{}: key 'gate.centre.hole': no [[mold.hole]] named 'prot', did you mean 'port'? (holes: "
+     "'insert', 'port')"},
+    {"hole = \"port\"", "hole = \"insert\"",
+     "case.toml:{}: key 'gate.centre.hole': 'insert' is a polygon hole: gates round polygon holes are not "
+     "supported; use a circle hole"},
+    {"hole = \"port\"", "hole = 2", "case.toml:{}: key 'gate.centre.hole': expected a string, found an integer (2)"},
+    // what the weakly compressible solver cannot do: the hole is reported first
+    {"solver = \"darcy\"", "solver = \"wcsph\"",
+     "case.toml:{}: key 'gate.centre.hole': gates round a hole need simulation.solver = \"darcy\" (the weakly "
+     "compressible solver has constant-velocity gates on the outline only)",
+     "hole = \"port\""},
+    // hole names
+    {"name = \"port\"", "name = \"insert\"  # again",
+     "case.toml:{}: key 'mold.hole[3].name': duplicate name 'insert', names must be unique among holes"},
+    {"name = \"port\"", "name = \"the port\"",
+     "case.toml:{}: key 'mold.hole[3].name': \"the port\" is not a valid name, use only letters, digits, '_' and "
+     "'-'"},
+    {"name = \"port\"", "name = 7", "case.toml:{}: key 'mold.hole[3].name': expected a string, found an integer (7)"},
+    {"name = \"port\"", "nmae = \"port\"",
+     "case.toml:{}: key 'mold.hole[3].nmae': unknown key, did you mean 'name'?"},
+    // [darcy]
+    {"courant = 0.4", "courant = 1.5", "case.toml:{}: key 'darcy.courant': must be in (0, 1], got 1.5"},
+    {"courant = 0.4", "courant = 0", "case.toml:{}: key 'darcy.courant': must be in (0, 1], got 0"},
+    {"courant = 0.4", "courrant = 0.4", "case.toml:{}: key 'darcy.courrant': unknown key, did you mean 'courant'?"},
+    {"linear_solver = \"amg\"", "linear_solver = \"gmres\"",
+     "case.toml:{}: key 'darcy.linear_solver': unknown value \"gmres\", accepted values: \"auto\", \"cg\", \"amg\""},
+    {"linear_solver = \"amg\"", "linear_solver = \"automatic\"",
+     "case.toml:{}: key 'darcy.linear_solver': unknown value \"automatic\""},
+    {"tolerance = 1e-6", "tolerance = 0.1", "case.toml:{}: key 'darcy.tolerance': must be in (0, 0.01], got 0.1"},
+    {"tolerance = 1e-6", "tolerance = 0", "case.toml:{}: key 'darcy.tolerance': must be in (0, 0.01], got 0"},
+    {"shifting = 1.5", "shifting = -1", "case.toml:{}: key 'darcy.shifting': must be in [0, 10], got -1"},
+    {"shifting = 1.5", "shifting = 11", "case.toml:{}: key 'darcy.shifting': must be in [0, 10], got 11"},
+    {"max_time_step = 0.01", "max_time_step = 0", "case.toml:{}: key 'darcy.max_time_step': must be > 0, got 0"},
+    {"[darcy]", "[dracy]", "case.toml:{}: key 'dracy': unknown table, did you mean 'darcy'?"},
+};
+
+TEST(CaseLoader, MalformedDarcyLinesAreReportedWithFileLineAndKey) {
+  const std::string base(kDarcyCase);
+  for (const MalformedLine& row : kMalformedDarcyLines) {
+    const std::string text = replaced(base, row.line, row.replacement);
+    const std::string_view first_line = row.replacement.substr(0, row.replacement.find('\n'));
+    const std::string_view anchor = row.anchor.empty() ? first_line : row.anchor;
+    const std::string expected = fmt::format(fmt::runtime(row.expected), line_number_of(text, anchor));
+    const std::string message = load_error(text);
+    EXPECT_NE(message.find(expected), std::string::npos)
+        << "replacing '" << row.line << "' by '" << row.replacement << "'\n  expected: " << expected
+        << "\n  got:      " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
+  }
+}
+
+TEST(CaseLoader, HoleGateNamingNoHoleWhenNoHoleHasAName) {
+  const std::string text = replaced(replaced(std::string(kDarcyCase), "name = \"insert\"", ""), "name = \"port\"", "");
+  EXPECT_NE(load_error(text).find("key 'gate.centre.hole': no [[mold.hole]] named 'port' (no [[mold.hole]] has a "
+                                  "name)"),
+            std::string::npos)
+      << load_error(text);
+}
+
+TEST(CaseLoader, PressureGateMustExceedTheCapillaryPressure) {
+  const int line = line_number_of(std::string(kDarcyCase), "pressure = 2e5");
+  EXPECT_EQ(load_error(std::string(kDarcyCase), {"capillary.pressure=2e5"}),
+            fmt::format("case.toml:{}: key 'gate.centre.pressure': must be > the capillary pressure at the front, "
+                        "p_c = 200000 Pa, got 200000: the resin would not come in",
+                        line));
+  // A wetting resin (p_c < 0) only helps.
+  EXPECT_EQ(load_error(std::string(kDarcyCase), {"capillary.pressure=-5e4"}), "(no CaseError thrown)");
+  // "auto" with a contact angle above 90 degrees gives p_c > 0: 2 * 0.05 * cos(60 deg) / sqrt(8e-10 / 0.5)
+  // = 1250 Pa, above a 1 kPa gate.
+  EXPECT_NE(load_error(std::string(kDarcyCase), {"resin.surface_tension=0.05", "resin.contact_angle=120",
+                                                 "capillary.pressure=auto", "gate.centre.pressure=1000"})
+                .find("p_c = 1250"),
+            std::string::npos);
+}
+
+TEST(CaseLoader, BadDarcyOverridesAreReportedWithTheOverride) {
+  EXPECT_EQ(load_error(std::string(kDarcyCase), {"darcy.courrant=0.3"}),
+            "--set darcy.courrant=0.3: unknown key 'darcy.courrant', did you mean 'darcy.courant'?");
+  EXPECT_EQ(load_error(std::string(kDarcyCase), {"darcy.courant=2"}),
+            "--set darcy.courant=2: key 'darcy.courant': must be in (0, 1], got 2");
+  EXPECT_EQ(load_error(std::string(kDarcyCase), {"gate.edge.pressure=1e5"}),
+            "--set gate.edge.pressure=1e5: key 'gate.edge.pressure': give either velocity (a constant-velocity "
+            "gate) or pressure (a constant-pressure gate), not both");
 }
 
 TEST(CaseLoader, FarFetchedKeyGetsNoSuggestion) {

@@ -20,7 +20,8 @@ constexpr double kEps = 0.5, kK = 1e-9, kMu = 0.1, kDx = 1e-3;
 Mold strip(double length) {
   MoldGeometry g;
   g.outline.points = {{0, 0}, {length, 0}, {length, 0.004}, {0, 0.004}};
-  return Mold(g, {{"gate", {0, 0}, {0, 0.004}, 0.1}}, {{"vent", {length, 0}, {length, 0.004}}});
+  return Mold(g, {{"gate", {0, 0}, {0, 0.004}, -1, GateDrive::velocity, 0.1}},
+              {{"vent", {length, 0}, {length, 0.004}}});
 }
 
 DarcyFillSettings settings(double value, bool pressure, double p_c = 0.0) {

@@ -82,7 +82,9 @@ TEST(SeedingLattice, EqualGapsAreBrokenTheSameWayWhateverTheRounding) {
 
 TEST(SeedingLattice, GateEndsCountAndSlantedEdgesDoNot) {
   // A gate from 3.05 to 5.05 cm on the top edge: its ends (phase 0.5) join the edges (phase 0).
-  const Mold gated(rectangle_geometry(), {{"in", kLo + Vec2{2.05 * cm, 3 * cm}, kLo + Vec2{4.05 * cm, 3 * cm}, 0.01}}, {});
+  const Mold gated(rectangle_geometry(),
+                   {{"in", kLo + Vec2{2.05 * cm, 3 * cm}, kLo + Vec2{4.05 * cm, 3 * cm}, -1, GateDrive::velocity, 0.01}},
+                   {});
   EXPECT_NEAR(node_phase_x(make_lattice(gated, 1 * mm), kLo.x), 0.25, 1e-9);
   EXPECT_NEAR(make_lattice(gated, 1 * mm).origin.y, kLo.y, 1e-15);
   // A triangle with one horizontal edge: y follows that edge, x has no vertical edge and keeps the
@@ -144,7 +146,8 @@ TEST(SeedingWalls, RectangleBandHasFullCorners) {
 TEST(SeedingWalls, OpeningsAreLeftOpen) {
   const int layers = 3;
   // A 1 cm gate in the left edge and a 2 cm vent in the right edge.
-  const Mold mold(rectangle_geometry(), {{"inlet", kLo + Vec2{0, 1 * cm}, kLo + Vec2{0, 2 * cm}, 0.01}},
+  const Mold mold(rectangle_geometry(),
+                  {{"inlet", kLo + Vec2{0, 1 * cm}, kLo + Vec2{0, 2 * cm}, -1, GateDrive::velocity, 0.01}},
                   {{"out", kLo + Vec2{8 * cm, 3 * cm}, kLo + Vec2{8 * cm, 1 * cm}}});
   const Lattice lattice = make_lattice(mold, 1 * mm);
   const auto walls = seed_wall_particles(mold, lattice, layers);
@@ -181,7 +184,7 @@ TEST(SeedingWalls, CombIsSealedExceptAtOpenings) {
   for (double x : {2.0, 4.0, 6.0}) g.circle_holes.push_back({Vec2{x, 4.25} * cm, 0.6 * cm});
   std::vector<VentSpec> vents;
   for (double x0 : {0.0, 1.75, 3.5, 5.25, 7.0}) vents.push_back({"v", Vec2{x0, 0} * cm, Vec2{x0 + 1, 0} * cm});
-  const Mold mold(g, {{"inlet", Vec2{3.5, 6} * cm, Vec2{4.5, 6} * cm, 0.01}}, vents);
+  const Mold mold(g, {{"inlet", Vec2{3.5, 6} * cm, Vec2{4.5, 6} * cm, -1, GateDrive::velocity, 0.01}}, vents);
   const Lattice lattice = make_lattice(mold, 1 * mm);
   const int layers = 3;
   const auto walls = seed_wall_particles(mold, lattice, layers);
@@ -332,6 +335,122 @@ TEST(SeedingGate, RowOnTheLatticeFollowsTheWallColumns) {
   gate.width = std::sqrt(2.0) * cm;
   gate.tangent = {-std::sqrt(0.5), -std::sqrt(0.5)};
   EXPECT_EQ(gate_row(gate, lattice).points.size(), gate_row(gate, 1 * mm).points.size());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Gates round a circle hole
+
+// The rectangle with two circle holes: the port (circle 0, a pressure gate) and a plain pin (circle 1).
+struct PortCase {
+  Circle port{kLo + Vec2{3 * cm, 1.5 * cm}, 0.6 * cm, "port"};
+  Circle pin{kLo + Vec2{6 * cm, 1.5 * cm}, 0.4 * cm, "pin"};
+  MoldGeometry geometry() const {
+    MoldGeometry g = rectangle_geometry();
+    g.circle_holes = {port, pin};
+    return g;
+  }
+  std::vector<GateSpec> gates() const {
+    GateSpec g;
+    g.name = "port";
+    g.hole = 0;
+    g.drive = GateDrive::pressure;
+    g.pressure = 1e5;
+    return {g};
+  }
+};
+
+TEST(SeedingHoleGate, NoWallsInsideTheGateHole) {
+  const int layers = 3;
+  const double dx = 1 * mm;
+  const PortCase c;
+  const Mold mold(c.geometry(), c.gates(), {});
+  const Lattice lattice = make_lattice(mold, dx);
+  const auto walls = seed_wall_particles(mold, lattice, layers);
+  const std::size_t outline_band = (80 + 2 * layers) * (30 + 2 * layers) - 80 * 30;
+  // The outline band and the pin's rings; the port is an opening.
+  EXPECT_EQ(walls.size(), outline_band + circle_ring_particles(c.pin, dx, layers).size());
+  EXPECT_EQ(count_if_points(walls, [&](Vec2 p) { return norm(p - c.port.centre) <= c.port.radius; }), 0);
+  EXPECT_GT(count_if_points(walls, [&](Vec2 p) { return norm(p - c.pin.centre) <= c.pin.radius; }), 0);
+  // The lattice variant leaves the port empty too.
+  const auto lattice_walls = seed_wall_particles(mold, lattice, layers, CircleWalls::lattice);
+  EXPECT_EQ(count_if_points(lattice_walls, [&](Vec2 p) { return norm(p - c.port.centre) <= c.port.radius; }), 0);
+  EXPECT_GT(count_if_points(lattice_walls, [&](Vec2 p) { return norm(p - c.pin.centre) <= c.pin.radius; }), 0);
+}
+
+TEST(SeedingHoleGate, LatticeIgnoresHoleGates) {
+  const PortCase c;
+  const Lattice with_gate = make_lattice(Mold(c.geometry(), c.gates(), {}), 1 * mm);
+  const Lattice without = make_lattice(Mold(c.geometry(), {}, {}), 1 * mm);
+  EXPECT_EQ(with_gate.origin.x, without.origin.x);
+  EXPECT_EQ(with_gate.origin.y, without.origin.y);
+}
+
+TEST(SeedingHoleGate, BufferRingsAtHalfSpacingsInsideTheHole) {
+  const int layers = 3;
+  const double dx = 1 * mm;
+  const PortCase c;
+  const Mold mold(c.geometry(), c.gates(), {});
+  const Opening& gate = mold.gates().at(0);
+  const auto buffer = seed_circle_gate_buffer(gate, dx, layers);
+  std::size_t first = 0;
+  for (int l = 0; l < layers; ++l) {
+    const double r = c.port.radius - (l + 0.5) * dx;
+    const auto n = static_cast<std::size_t>(std::lround(2 * std::numbers::pi * r / dx));
+    ASSERT_LE(first + n, buffer.size());
+    // Ring by ring from the gate inwards, evenly spaced about dx apart along the ring.
+    for (std::size_t k = first; k < first + n; ++k) {
+      EXPECT_NEAR(norm(buffer[k] - c.port.centre), r, 1e-12) << "ring " << l;
+      EXPECT_NEAR(gate_depth(gate, buffer[k]), (l + 0.5) * dx, 1e-12);
+      EXPECT_EQ(mold.gate_region(buffer[k], (layers + 1) * dx), 0);
+      const Vec2 next = buffer[k + 1 < first + n ? k + 1 : first];
+      EXPECT_NEAR(norm(next - buffer[k]), 2 * r * std::sin(std::numbers::pi / static_cast<double>(n)), 1e-12);
+      EXPECT_NEAR(norm(next - buffer[k]), dx, 0.06 * dx);
+    }
+    first += n;
+  }
+  EXPECT_EQ(buffer.size(), first);
+  // The same points as the rings a plain circle hole would have as walls, from either overload.
+  const auto rings = circle_ring_particles(c.port, dx, layers);
+  ASSERT_EQ(buffer.size(), rings.size());
+  for (std::size_t k = 0; k < rings.size(); ++k) EXPECT_EQ(norm(buffer[k] - rings[k]), 0.0);
+  EXPECT_EQ(seed_gate_buffer(gate, make_lattice(mold, dx), layers).size(), buffer.size());
+  EXPECT_EQ(seed_gate_buffer(gate, dx, layers).size(), buffer.size());
+  // A small hole: rings down to the centre, none at a radius <= 0.
+  Opening small = gate;
+  small.radius = 2 * mm;
+  const auto few = seed_circle_gate_buffer(small, dx, 4);  // r = 1.5 mm (9 points), 0.5 mm (3 points)
+  EXPECT_EQ(few.size(), 9u + 3u);
+  EXPECT_THROW(seed_circle_gate_buffer(Opening{}, dx, 2), std::invalid_argument);
+}
+
+TEST(SeedingHoleGate, DepthAndInwardNormalOfBothKinds) {
+  Opening segment;  // the left edge x = 0, resin to the right
+  segment.from = {0, 0};
+  segment.to = {0, 1 * cm};
+  segment.tangent = {0, 1};
+  segment.inward_normal = {1, 0};
+  segment.width = 1 * cm;
+  EXPECT_NEAR(gate_depth(segment, {-2 * mm, 5 * mm}), 2 * mm, 1e-15);
+  EXPECT_NEAR(gate_depth(segment, {1 * mm, 50 * mm}), -1 * mm, 1e-15);  // ahead of the gate line
+  EXPECT_EQ(gate_inward_normal(segment, {-2 * mm, 5 * mm}).x, 1.0);
+  EXPECT_EQ(gate_inward_normal(segment, {-2 * mm, 5 * mm}).y, 0.0);
+
+  Opening circle;
+  circle.circle_hole = 0;
+  circle.centre = {1 * cm, 1 * cm};
+  circle.radius = 5 * mm;
+  const Vec2 c = circle.centre;
+  EXPECT_NEAR(gate_depth(circle, c + Vec2{3 * mm, 0}), 2 * mm, 1e-15);
+  EXPECT_NEAR(gate_depth(circle, c + Vec2{0, 7 * mm}), -2 * mm, 1e-15);  // in the cavity
+  EXPECT_NEAR(gate_depth(circle, c), 5 * mm, 1e-15);
+  const Vec2 n = gate_inward_normal(circle, c + Vec2{3 * mm, 4 * mm});
+  EXPECT_NEAR(n.x, 0.6, 1e-15);
+  EXPECT_NEAR(n.y, 0.8, 1e-15);
+  const Vec2 outside = gate_inward_normal(circle, c + Vec2{0, -9 * mm});  // radial, also beyond the circle
+  EXPECT_NEAR(outside.x, 0.0, 1e-15);
+  EXPECT_NEAR(outside.y, -1.0, 1e-15);
+  EXPECT_EQ(gate_inward_normal(circle, c).x, 1.0);
+  EXPECT_EQ(gate_inward_normal(circle, c).y, 0.0);
 }
 
 }  // namespace

@@ -356,7 +356,7 @@ std::vector<VentSpec> comb_vents() {
 
 TEST(SeedingCurved, CombMold) {
   const MoldGeometry g = comb_geometry();
-  const Mold mold(g, {{"centre", Vec2{3.5, 6} * cm, Vec2{4.5, 6} * cm, 0.05}}, comb_vents());
+  const Mold mold(g, {{"centre", Vec2{3.5, 6} * cm, Vec2{4.5, 6} * cm, -1, GateDrive::velocity, 0.05}}, comb_vents());
   const SeedingMeasures m = measure_seeding(mold);
   m.print("comb mold");
   expect_common_bounds(m);
