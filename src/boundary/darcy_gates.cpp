@@ -92,7 +92,7 @@ void DarcyGates::advance(Particles& P, double dt) const {
   }
 }
 
-DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density) const {
+DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density) {
   DarcyConversion converted;
   const std::size_t n = P.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -102,10 +102,21 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
     const Vec2 x{P.x[i], P.y[i]};
     if (depth(k, x) >= 0.0) continue;
     const double area = c.width * dx_;  // the resin it becomes carries the column's cell
+    // A column feeds a straight chain of particles; where the flow diverges (round a port, away from a
+    // short gate) the chains spread apart and bunch along themselves, and a symmetric SPH operator has
+    // no lateral force on a straight chain. A reproducible sideways offset of up to a fifth of a
+    // spacing (a hash of the column and its count) breaks the symmetry, so the shifting can fill the gaps.
+    const std::uint32_t hash = (static_cast<std::uint32_t>(k) * 2654435761u) ^ (static_cast<std::uint32_t>(converted_total_) * 2246822519u);
+    // Only round ports so far: along a wall-bounded 1D strip the offset costs +3 % of front early on.
+    const double jitter = gates_[c.gate].is_circle() ? 0.2 * dx_ * ((hash % 1001u) / 500.0 - 1.0) : 0.0;
+    const Vec2 tangent{-c.normal.y, c.normal.x};
+    P.x[i] += jitter * tangent.x;
+    P.y[i] += jitter * tangent.y;
+    ++converted_total_;
     P.kind[i] = ParticleKind::resin;
     P.m[i] = rest_density * area;
     P.tag[i] = static_cast<std::int32_t>(c.gate);
-    const Vec2 back = x - (layers_[c.gate] * dx_) * c.normal;
+    const Vec2 back = x - (layers_[c.gate] * dx_) * c.normal;  // on the column's line (x before the offset)
     P.push_back(back.x, back.y, P.vx[i], P.vy[i], rest_density, rest_density * buffer_area(k, back),
                 ParticleKind::inlet, static_cast<std::int32_t>(k));
     ++converted.particles;

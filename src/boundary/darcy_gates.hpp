@@ -49,7 +49,7 @@ class DarcyGates {
   // already inside (it becomes resin at once): their flux needs resin to act on.
   void seed(Particles& particles, double rest_density) const;
   void advance(Particles& particles, double dt) const;                      // buffer at column velocity
-  DarcyConversion convert_and_refill(Particles& particles, double rest_density) const;
+  DarcyConversion convert_and_refill(Particles& particles, double rest_density);
 
   double depth(std::size_t column, Vec2 x) const;  // distance behind the gate line (> 0 in the buffer)
   bool pressure_driven(std::size_t column) const { return specs_[columns_[column].gate].drive == GateDrive::pressure; }
@@ -73,6 +73,7 @@ class DarcyGates {
   std::vector<GateColumn> columns_;
   std::vector<int> layers_;  // per gate (a small hole holds fewer rings)
   double dx_;
+  std::uint64_t converted_total_ = 0;  // seeds the sideways offset of new resin
 };
 
 }  // namespace lcmsph

@@ -7,7 +7,7 @@
 namespace lcmsph {
 
 namespace {
-constexpr double kAirThreshold = 0.25;  // air fraction of a node below which it is resin (bulk noise)
+constexpr double kAirThreshold = 0.25;  // air fraction of a node below which it is resin (bulk noise, gaps)
 }  // namespace
 
 std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mold& mold, double radius,
@@ -34,7 +34,7 @@ std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mol
         const double behind_vent = air.ambient_volume(k, j) - air_volume;
         // The cloud-in-cell occupancy of resin in the bulk scatters by some per cent round 1 (the
         // particles are not on the nodes): only a node that is mostly air is air. Its ghost weight
-        // tapers from a quarter air to full air, so that a front passing a node does not switch it.
+        // tapers from half air to full air, so that a front passing a node does not switch it.
         const double weight = std::clamp((air_volume / cell - kAirThreshold) / (1.0 - kAirThreshold), 0.0, 1.0);
         if (weight > 0.0) {
           P.push_back(node.x, node.y, 0.0, 0.0, rest_density, rest_density * weight * cell, ParticleKind::air, -1);

@@ -7,7 +7,7 @@
 #include "boundary/darcy_ghosts.hpp"
 #include "geometry/seeding.hpp"
 #include "physics/darcy_velocity.hpp"
-#include "physics/particle_shifting.hpp"
+#include "physics/darcy_shifting.hpp"
 
 namespace lcmsph {
 
@@ -145,6 +145,7 @@ void DarcySolver::correct_density() {
   const std::size_t n = P.size();
   Eigen::VectorXd excess = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(roles_.unknowns));
   const double self = kernel_.value(0.0);
+  const double full_ghost_mass = derived_.model.rest_density * derived_.model.spacing * derived_.model.spacing;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double vi = P.m[i] / P.rho[i];
@@ -153,12 +154,13 @@ void DarcySolver::correct_density() {
     for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
       const std::uint32_t j = lists_.indices[k];
       sigma += P.m[j] / P.rho[j] * pair_kernels_.w[k];
-      at_surface = at_surface || (P.kind[j] == ParticleKind::air && pair_kernels_.w[k] != 0.0);
+      at_surface = at_surface || (P.kind[j] == ParticleKind::air && P.m[j] >= 0.99 * full_ghost_mass && pair_kernels_.w[k] != 0.0);
     }
-    // Within a support of the front the ghosts' volumes are the air lattice's cloud-in-cell deposits,
-    // which smear the edge over a spacing: sigma there reads low or high by a few per cent depending on
-    // where the front is between two nodes, and correcting it would hold the front back. Those rows
-    // move only with the interior's displacement.
+    // Within a support of the front (an empty node) the ghosts' volumes are the air lattice's cloud-in-
+    // cell deposits, which smear the edge over a spacing: sigma there reads low or high by a few per
+    // cent depending on where the front is between two nodes, and correcting it would hold the front
+    // back. Those rows move only with the interior's displacement. Partly empty nodes inside the resin
+    // (where it has thinned) do not exempt a particle: that thinning is what the correction undoes.
     if (!at_surface) excess[roles_.unknown[i]] = vi * (sigma / lattice_density_ - 1.0);
   }
   if (excess.norm() == 0.0) return;
@@ -233,11 +235,10 @@ void DarcySolver::step() {
   first_solve_ = false;
   dt_ = next_time_step(max_speed);
 
-  if (shifting_ > 0.0) {
-    fields_.resize(n);
-    compute_shifting_gradient(P, lists_, pair_kernels_, air_, kernel_, fields_);
-    apply_particle_shifting(P, fields_, shifting_, kernel_.h(), dt_, 0.1 * model.spacing);
-  }
+  if (shifting_ > 0.0)
+    shift_darcy_particles(P, lists_, pair_kernels_, shifting_, kernel_.h(), dt_,
+                          model.rest_density * model.spacing * model.spacing, 0.1 * model.spacing, gradient_x_,
+                          gradient_y_);
   move_particles(dt_);
   correct_density();  // on the kernels of the start of the step (the move is a Courant fraction of h)
   remove_surface_ghosts(P);
