@@ -37,6 +37,9 @@ def draw_mold(ax, mold: Mold, openings: bool = True, lw: float = 1.0, zorder: fl
     for kind, items, colour in (("gate", mold.gates, GATE_COLOUR), ("vent", mold.vents,
                                                                      VENT_COLOUR)):
         for op in items:
+            if op.ring is not None:
+                ax.plot(op.ring[:, 0] * CM, op.ring[:, 1] * CM, color=colour, lw=4, zorder=zorder + 1)
+                continue
             seg = [op.start * CM, op.end * CM]
             ax.plot([seg[0][0], seg[1][0]], [seg[0][1], seg[1][1]], color=colour, lw=4,
                     solid_capstyle="butt", zorder=zorder + 1)

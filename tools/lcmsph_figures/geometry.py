@@ -19,15 +19,19 @@ class CaseGeometryError(ValueError):
 
 @dataclass
 class Opening:
-    """A gate or a vent: a straight segment on the outline."""
+    """A gate or a vent: a straight segment on the outline, or (gates) the boundary of a circle hole,
+    then `ring` holds that boundary as a closed polyline and start = end is a point on it."""
 
     name: str
     start: np.ndarray  # (2,) m
     end: np.ndarray  # (2,) m
     velocity: float | None = None  # m/s, gates with a constant infusion velocity only
+    ring: np.ndarray | None = None  # (n, 2) m, closed, for a gate round a hole
 
     @property
     def length(self) -> float:
+        if self.ring is not None:
+            return float(np.sum(np.hypot(*np.diff(self.ring, axis=0).T)))
         return float(np.hypot(*(self.end - self.start)))
 
     @property
@@ -190,7 +194,7 @@ def _points(value, what: str, minimum: int) -> np.ndarray:
     return p
 
 
-def _openings(tables, section: str) -> list[Opening]:
+def _openings(tables, section: str, named_holes: dict | None = None) -> list[Opening]:
     if tables is None:
         return []
     if not isinstance(tables, list):
@@ -202,6 +206,13 @@ def _openings(tables, section: str) -> list[Opening]:
         name = str(t.get("name", f"{section}{i + 1}"))
         velocity = t.get("velocity")
         velocity = float(velocity) if isinstance(velocity, (int, float)) else None
+        if "hole" in t and named_holes is not None:
+            hole = named_holes.get(str(t["hole"]))
+            if hole is None:
+                raise CaseGeometryError(f"{section} '{name}' runs round no named circle hole")
+            ring = hole.boundary()
+            result.append(Opening(name, ring[0], ring[0], velocity, ring))
+            continue
         result.append(Opening(name, _point(t.get("from"), f"{section} '{name}' from"),
                               _point(t.get("to"), f"{section} '{name}' to"), velocity))
     return result
@@ -214,6 +225,7 @@ def mold_from_case(case: dict) -> Mold:
         raise CaseGeometryError("no [mold] outline")
     outline = _points(mold["outline"], "mold.outline", 3)
     holes = []
+    named_holes = {}
     raw_holes = mold.get("hole", [])
     if isinstance(raw_holes, dict):
         raw_holes = [raw_holes]
@@ -227,7 +239,9 @@ def mold_from_case(case: dict) -> Mold:
                 raise CaseGeometryError(f"mold.hole entry {i + 1} has no positive radius")
             holes.append(Hole(centre=_point(centre, f"mold.hole {i + 1} centre"),
                               radius=float(radius)))
+            if "name" in h:
+                named_holes[str(h["name"])] = holes[-1]
         else:
             holes.append(Hole(points=_points(h.get("points"), f"mold.hole {i + 1} points", 3)))
-    return Mold(outline, holes, _openings(case.get("gate"), "gate"),
+    return Mold(outline, holes, _openings(case.get("gate"), "gate", named_holes),
                 _openings(case.get("vent"), "vent"))
