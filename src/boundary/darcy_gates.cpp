@@ -126,10 +126,15 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
 }
 
 void DarcyGates::update_velocities(double porosity) {
+  // The gate's mean flux per width moves all its columns: a single column's flux jumps when a buffer
+  // row crosses the gate line next to a resin particle, and its buffer would jump with it.
+  const std::vector<double> flux = gate_flow_rates();
+  std::vector<double> width(gates_.size(), 0.0);
+  for (const GateColumn& c : columns_) width[c.gate] += c.width;
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     if (!pressure_driven(k)) continue;
     GateColumn& c = columns_[k];
-    c.velocity = std::max(c.flux, 0.0) / (porosity * c.width);
+    c.velocity = std::max(flux[c.gate], 0.0) / (porosity * width[c.gate]);
   }
 }
 

@@ -8,9 +8,9 @@
 //   constant velocity U: p_b = p_col + s_b (eps U / k - rho g.n), p_col one unknown per column, with the
 //     column's flux into the mold fixed at eps U w_col (uniform flux along the gate, like the buffer of
 //     the weakly compressible solver and the finite-volume oracle);
-//   constant pressure P: p_b = P + s_b (q_col / (k w_col) - rho g.n), the normal gradient from the
-//     column's flux of the previous step (the field is quasi-static: it changes by a Courant fraction
-//     of a spacing per step), and the buffer moves at q_col / (eps w_col).
+//   constant pressure P: p_b = P + s_b (q / (k w) - rho g.n), the normal gradient from the
+//     gate's mean flux per width of the previous step (the field is quasi-static: it changes by a
+//     Courant fraction of a spacing per step), and the buffer moves at that flux / eps.
 // s_b is the depth of the buffer particle behind the gate line, k = K / mu the mobility, n the inward
 // normal.
 #include <cstddef>
@@ -61,7 +61,7 @@ class DarcyGates {
   std::size_t gate_count() const { return gates_.size(); }
   std::vector<double> gate_pressures() const;   // width-weighted mean of the columns' pressures
   std::vector<double> gate_flow_rates() const;  // sum of the columns' fluxes
-  // Sets each pressure column's buffer velocity from its flux (never backwards).
+  // Sets each pressure column's buffer velocity from its gate's mean flux per width (never backwards).
   void update_velocities(double porosity);
   double max_velocity() const;
 

@@ -14,6 +14,7 @@ namespace lcmsph {
 namespace {
 
 constexpr int kLeakCheckEvery = 20;    // steps between searches for resin that went through a wall
+constexpr double kDensityTolerance = 1e-4;  // relative residual of the density correction's solve
 constexpr int kFirstSolveIterations = 4;  // the ghosts' gradients start from rest: iterate them in
 
 }  // namespace
@@ -165,7 +166,9 @@ void DarcySolver::correct_density() {
   }
   if (excess.norm() == 0.0) return;
   density_potential_.setZero(static_cast<Eigen::Index>(roles_.unknowns));
-  const LinearSolveReport report = linear_->solve(matrix_, excess, density_potential_);
+  // A geometric correction of per-mille errors: a loose tolerance, and the pressure solve's
+  // preconditioner (same matrix).
+  const LinearSolveReport report = linear_->solve_again(excess, density_potential_, kDensityTolerance);
   iterations_ += report.iterations;
   std::vector<double>& phi = scratch_field_;
   phi.assign(n, 0.0);

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <type_traits>
@@ -132,19 +133,23 @@ class HypreAmgSolver final : public PressureLinearSolver {
       report.converged = true;
       return report;
     }
-    SparseMatrixRM compressed;  // hypre reads the rows back to back: a matrix with free space gets a copy
+    // hypre reads the rows back to back: a matrix with free space gets a copy (kept for solve_again).
+    compressed_ = SparseMatrixRM();
     if (!A_in.isCompressed()) {
-      compressed = A_in;
-      compressed.makeCompressed();
+      compressed_ = A_in;
+      compressed_.makeCompressed();
     }
-    const SparseMatrixRM& A = A_in.isCompressed() ? A_in : compressed;
+    const SparseMatrixRM& A = A_in.isCompressed() ? A_in : compressed_;
 
     std::vector<int> indices(n), row_sizes(n);
     std::iota(indices.begin(), indices.end(), 0);
     for (int i = 0; i < n; ++i) row_sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
     std::vector<int> diagonal_sizes = row_sizes, off_diagonal_sizes(n, 0);  // one rank: all diagonal block
 
-    HypreObjects h;
+    last_ = std::make_unique<HypreObjects>();
+    HypreObjects& h = *last_;
+    matrix_ = &A_in;
+    indices_ = indices;
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &h.A);
     HYPRE_IJMatrixSetObjectType(h.A, HYPRE_PARCSR);
     HYPRE_IJMatrixSetDiagOffdSizes(h.A, diagonal_sizes.data(), off_diagonal_sizes.data());
@@ -153,11 +158,9 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_IJMatrixAssemble(h.A);
     h.b = make_vector(n, indices.data(), b_in.data());
     h.x = make_vector(n, indices.data(), x_out.data());  // the warm start
-    HYPRE_ParCSRMatrix A_par = nullptr;
-    HYPRE_ParVector b_par = nullptr, x_par = nullptr;
-    HYPRE_IJMatrixGetObject(h.A, reinterpret_cast<void**>(&A_par));
-    HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&b_par));
-    HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&x_par));
+    HYPRE_IJMatrixGetObject(h.A, reinterpret_cast<void**>(&A_par_));
+    HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&b_par_));
+    HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&x_par_));
 
     h.amg = make_amg_preconditioner();
     HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &h.pcg);
@@ -168,23 +171,54 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_PCGSetPrintLevel(h.pcg, 0);
     HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                         reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
-    HYPRE_ParCSRPCGSetup(h.pcg, A_par, b_par, x_par);
-    HYPRE_ParCSRPCGSolve(h.pcg, A_par, b_par, x_par);
-    HYPRE_ClearAllErrors();  // not converging sets hypre's error flag; the report says so instead
+    HYPRE_ParCSRPCGSetup(h.pcg, A_par_, b_par_, x_par_);
+    return finish_solve(b_in, x_out, tolerance_, report);
+  }
 
-    HYPRE_Int iterations = 0;
-    HYPRE_PCGGetNumIterations(h.pcg, &iterations);
-    HYPRE_IJVectorGetValues(h.x, n, indices.data(), x_out.data());
-    report.iterations = iterations;
-    report.relative_residual = (b_in - A * x_out).norm() / b_norm;
-    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
-    return report;
+  LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
+    if (!last_ || b.size() != matrix_->rows())
+      throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
+    LinearSolveReport report;
+    report.method = name();
+    const int n = static_cast<int>(b.size());
+    if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+    if (b.norm() == 0.0) {
+      x.setZero();
+      report.converged = true;
+      return report;
+    }
+    HYPRE_IJVectorSetValues(last_->b, n, indices_.data(), b.data());
+    HYPRE_IJVectorSetValues(last_->x, n, indices_.data(), x.data());
+    HYPRE_PCGSetTol(last_->pcg, tolerance);
+    return finish_solve(b, x, tolerance, report);  // no setup: the hierarchy of the last matrix
   }
 
   std::string name() const override { return "amg-pcg"; }
 
  private:
+  LinearSolveReport finish_solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
+                                 LinearSolveReport& report) {
+    HYPRE_ParCSRPCGSolve(last_->pcg, A_par_, b_par_, x_par_);
+    HYPRE_ClearAllErrors();  // not converging sets hypre's error flag; the report says so instead
+    HYPRE_Int iterations = 0;
+    HYPRE_PCGGetNumIterations(last_->pcg, &iterations);
+    const int n = static_cast<int>(b.size());
+    HYPRE_IJVectorGetValues(last_->x, n, indices_.data(), x.data());
+    const SparseMatrixRM& A = matrix_->isCompressed() ? *matrix_ : compressed_;
+    report.iterations = iterations;
+    report.relative_residual = (b - A * x).norm() / b.norm();
+    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance;
+    return report;
+  }
+
   double tolerance_;
+  // The objects of the last solve, kept for solve_again (destroyed by the next solve or with us).
+  std::unique_ptr<HypreObjects> last_;
+  const SparseMatrixRM* matrix_ = nullptr;
+  SparseMatrixRM compressed_;
+  std::vector<int> indices_;
+  HYPRE_ParCSRMatrix A_par_ = nullptr;
+  HYPRE_ParVector b_par_ = nullptr, x_par_ = nullptr;
 };
 
 }  // namespace

@@ -45,23 +45,45 @@ class EigenCgSolver final : public PressureLinearSolver {
       report.converged = true;
       return report;
     }
-    Solver cg;
-    cg.setTolerance(tolerance_);
+    cg_.compute(A);
+    matrix_ = &A;
+    return iterate(b, x, tolerance_, report);
+  }
+
+  LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
+    if (matrix_ == nullptr || b.size() != matrix_->rows())
+      throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
+    LinearSolveReport report;
+    report.method = name();
+    if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
+    if (b.norm() == 0.0) {
+      x.setZero();
+      report.converged = true;
+      return report;
+    }
+    return iterate(b, x, tolerance, report);
+  }
+
+ private:
+  LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, LinearSolveReport& report) {
+    const SparseMatrixRM& A = *matrix_;
+    const double b_norm = b.norm();
+    cg_.setTolerance(tolerance);
     const int max_iterations = max_cg_iterations(A.rows());
-    cg.compute(A);
     // CG stops on its recursively updated residual, which can drift just above the tolerance from the
     // true one; a restart from the current x (at most twice) closes that gap.
     for (int attempt = 0; attempt < 3 && report.iterations < max_iterations; ++attempt) {
-      cg.setMaxIterations(max_iterations - report.iterations);
-      x = cg.solveWithGuess(b, x);
-      report.iterations += static_cast<int>(cg.iterations());
+      cg_.setMaxIterations(max_iterations - report.iterations);
+      x = cg_.solveWithGuess(b, x);
+      report.iterations += static_cast<int>(cg_.iterations());
       report.relative_residual = (b - A * x).norm() / b_norm;
-      if (report.relative_residual <= tolerance_ || cg.info() == Eigen::NumericalIssue) break;
+      if (report.relative_residual <= tolerance || cg_.info() == Eigen::NumericalIssue) break;
     }
-    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
+    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance;
     return report;
   }
 
+ public:
   std::string name() const override { return "cg+ic"; }
 
  private:
@@ -71,6 +93,8 @@ class EigenCgSolver final : public PressureLinearSolver {
   // 2 cores are shared with other work, as its threads wait on each other every iteration.
   using Solver = Eigen::ConjugateGradient<SparseMatrixRM, Eigen::Lower, Preconditioner>;
   double tolerance_;
+  Solver cg_;                               // holds the incomplete factor of the last matrix
+  const SparseMatrixRM* matrix_ = nullptr;  // the last matrix (the caller's)
 };
 
 }  // namespace

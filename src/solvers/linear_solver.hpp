@@ -27,6 +27,9 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
   // change from call to call (particles move). x: warm start on entry (resized with zeros if its size
   // differs from A's), solution on exit.
   virtual LinearSolveReport solve(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  // Another right-hand side for the matrix of the last solve(), which must still be alive and
+  // unchanged: reuses its preconditioner (the incomplete factor, the AMG hierarchy), to `tolerance`.
+  virtual LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) = 0;
   virtual std::string name() const = 0;
 };
 
