@@ -107,8 +107,7 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
     // no lateral force on a straight chain. A reproducible sideways offset of up to a fifth of a
     // spacing (a hash of the column and its count) breaks the symmetry, so the shifting can fill the gaps.
     const std::uint32_t hash = (static_cast<std::uint32_t>(k) * 2654435761u) ^ (static_cast<std::uint32_t>(converted_total_) * 2246822519u);
-    // Only round ports so far: along a wall-bounded 1D strip the offset costs +3 % of front early on.
-    const double jitter = gates_[c.gate].is_circle() ? 0.2 * dx_ * ((hash % 1001u) / 500.0 - 1.0) : 0.0;
+    const double jitter = 0.2 * dx_ * ((hash % 1001u) / 500.0 - 1.0);
     const Vec2 tangent{-c.normal.y, c.normal.x};
     P.x[i] += jitter * tangent.x;
     P.y[i] += jitter * tangent.y;

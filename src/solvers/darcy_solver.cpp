@@ -244,6 +244,7 @@ void DarcySolver::step() {
                           gradient_y_);
   move_particles(dt_);
   correct_density();  // on the kernels of the start of the step (the move is a Courant fraction of h)
+  keep_resin_in_front_of_gates();
   remove_surface_ghosts(P);
   time_ += dt_;
   ++steps_;
@@ -260,6 +261,25 @@ void DarcySolver::move_particles(double dt) {
     P.y[i] += P.vy[i] * dt;
   }
   gates_.advance(P, dt);
+}
+
+// Resin never goes back through a gate: the density correction and the shifting see the buffer of a
+// pressure gate as fixed (phi = 0 there), and near the gate they could push resin behind its line, where
+// the leak check would remove it. Such a particle is put back on the line (a fraction of a spacing).
+void DarcySolver::keep_resin_in_front_of_gates() {
+  Particles& P = particles_;
+  const double reach = derived_.inlet_layers * derived_.model.spacing;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    const Vec2 x{P.x[i], P.y[i]};
+    const int g = mold_.gate_region(x, reach);
+    if (g < 0) continue;
+    const Opening& gate = mold_.gates()[static_cast<std::size_t>(g)];
+    const double depth = gate_depth(gate, x) + 0.01 * derived_.model.spacing;  // behind the line, > 0
+    const Vec2 back = x + depth * gate_inward_normal(gate, x);
+    P.x[i] = back.x;
+    P.y[i] = back.y;
+  }
 }
 
 void DarcySolver::handle_inflow_outflow() {

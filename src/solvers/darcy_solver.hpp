@@ -55,6 +55,7 @@ class DarcySolver final : public FillSolver {
   double next_time_step(double max_speed) const;
   void move_particles(double dt);
   void handle_inflow_outflow();
+  void keep_resin_in_front_of_gates();
 
   Mold mold_;
   DerivedParameters derived_;
