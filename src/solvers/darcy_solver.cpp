@@ -14,6 +14,7 @@ namespace lcmsph {
 namespace {
 
 constexpr int kLeakCheckEvery = 20;    // steps between searches for resin that went through a wall
+constexpr double kGateSlopeRelaxation = 0.5;  // of a pressure gate's ghost gradient, per step
 constexpr double kDensityTolerance = 1e-4;  // relative residual of the density correction's solve
 constexpr int kFirstSolveIterations = 4;  // the ghosts' gradients start from rest: iterate them in
 
@@ -73,9 +74,20 @@ void DarcySolver::assign_roles() {
   // Pressure gates continue the resin's field behind the line with the gate's mean gradient of the last
   // solve: a column's own flux would feed back on itself (a column that took more would steepen its
   // ghosts and take more still), the gate's mean only through the front's distance, weakly.
+  // The lag is a feedback (more flux, steeper ghosts, more flux), so the slope is relaxed by half each
+  // step and never steeper than the drop to p_c over one spacing (the front is never nearer).
   const std::vector<double> gate_flux = gates_.gate_flow_rates();
   std::vector<double> gate_width(gates_.gate_count(), 0.0);
   for (const GateColumn& col : columns) gate_width[col.gate] += col.width;
+  gate_slope_.resize(gates_.gate_count(), -1.0);
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const std::size_t g = columns[k].gate;
+    if (!gates_.pressure_driven(k)) continue;
+    const double steepest = std::max(gates_.spec(k).pressure - capillary_pressure_, 0.0) / model.spacing;
+    const double measured = std::clamp(gate_flux[g] / gate_width[g] / mobility, 0.0, steepest);
+    if (gate_slope_[g] < 0.0) gate_slope_[g] = measured;
+    else if (k == 0 || columns[k - 1].gate != g) gate_slope_[g] += kGateSlopeRelaxation * (measured - gate_slope_[g]);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == ParticleKind::air) {
       roles_.offset[i] = P.p[i];
@@ -85,8 +97,8 @@ void DarcySolver::assign_roles() {
       const double s = gates_.depth(k, {P.x[i], P.y[i]});
       // The normal gradient behind the gate: -dp/dn = q / (k w) - rho g.n (Darcy), the column's flux q
       // being imposed (velocity gates) or the last solve's (pressure gates).
-      const double flux_per_width = gates_.pressure_driven(k) ? gate_flux[col.gate] / gate_width[col.gate] : col.flux / col.width;
-      const double slope = flux_per_width / mobility - dot(rho_g, col.normal);
+      const double slope = (gates_.pressure_driven(k) ? gate_slope_[col.gate] : col.flux / col.width / mobility) -
+                           dot(rho_g, col.normal);
       roles_.unknown[i] = column_unknown[k];
       roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
     }
@@ -179,6 +191,7 @@ void DarcySolver::correct_density() {
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     double dx = -mobility_[i] * gradient_x_[i], dy = -mobility_[i] * gradient_y_[i];
+    remove_push_into_gates({P.x[i], P.y[i]}, dx, dy);
     const double len = std::hypot(dx, dy);
     if (len > cap) {
       dx *= cap / len;
@@ -261,6 +274,31 @@ void DarcySolver::move_particles(double dt) {
     P.y[i] += P.vy[i] * dt;
   }
   gates_.advance(P, dt);
+}
+
+// The density correction sees a pressure gate's buffer as fixed (phi = 0 there: the same matrix as the
+// pressure), so it would relieve bunched resin at the gate by pushing it back into the buffer; the
+// gate is a wall to that correction: the part of a displacement into a gate within a support of it
+// is dropped.
+void DarcySolver::remove_push_into_gates(Vec2 x, double& dx, double& dy) const {
+  const double reach = kernel_.support();
+  for (const Opening& gate : mold_.gates()) {
+    Vec2 n;
+    if (gate.is_circle()) {
+      const double r = norm(x - gate.centre);
+      if (r - gate.radius > reach || r == 0.0) continue;
+      n = (1.0 / r) * (x - gate.centre);
+    } else {
+      const double depth = dot(x - gate.from, gate.inward_normal), along = dot(x - gate.from, gate.tangent);
+      if (depth > reach || along < 0.0 || along > gate.width) continue;
+      n = gate.inward_normal;
+    }
+    const double into = dx * n.x + dy * n.y;
+    if (into < 0.0) {
+      dx -= into * n.x;
+      dy -= into * n.y;
+    }
+  }
 }
 
 // Resin never goes back through a gate: the density correction and the shifting see the buffer of a

@@ -56,6 +56,7 @@ class DarcySolver final : public FillSolver {
   void move_particles(double dt);
   void handle_inflow_outflow();
   void keep_resin_in_front_of_gates();
+  void remove_push_into_gates(Vec2 x, double& dx, double& dy) const;
 
   Mold mold_;
   DerivedParameters derived_;
@@ -74,6 +75,7 @@ class DarcySolver final : public FillSolver {
   std::unique_ptr<PressureLinearSolver> linear_;
   LinearSolveReport last_solve_;
   std::vector<std::uint8_t> stamp_;
+  std::vector<double> gate_slope_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m
   OutflowTotals outflow_;
   double kappa_ = 1.0;
   double lattice_density_ = 1.0;  // sum over the lattice of dx^2 W: sigma of resin at rest
