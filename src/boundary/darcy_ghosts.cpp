@@ -7,7 +7,16 @@
 namespace lcmsph {
 
 namespace {
-constexpr double kAirThreshold = 0.25;  // air fraction of a node below which it is resin (bulk noise, gaps)
+constexpr double kAirThreshold = 0.25;  // air fraction of a node below which it is resin (bulk noise)
+constexpr double kEmpty = 0.99;         // air fraction of an empty node
+
+bool next_to_empty(const AirLattice& air, long i, long j) {
+  const double cell = air.spacing() * air.spacing();
+  for (long b = std::max(0L, j - 1); b <= std::min(air.ny() - 1, j + 1); ++b)
+    for (long a = std::max(0L, i - 1); a <= std::min(air.nx() - 1, i + 1); ++a)
+      if (air.ambient_volume(a, b) >= kEmpty * cell) return true;
+  return false;
+}
 }  // namespace
 
 std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mold& mold, double radius,
@@ -37,7 +46,13 @@ std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mol
         // tapers from half air to full air, so that a front passing a node does not switch it.
         const double weight = std::clamp((air_volume / cell - kAirThreshold) / (1.0 - kAirThreshold), 0.0, 1.0);
         if (weight > 0.0) {
-          P.push_back(node.x, node.y, 0.0, 0.0, rest_density, rest_density * weight * cell, ParticleKind::air, -1);
+          // A thin spot with no empty node next to it is a gap in the resin that a stretched particle
+          // lattice has opened, not air: it becomes a filler node (tag -2), an unknown of the pressure
+          // solve like resin, so the preform there conducts and no sink at p_c sits inside the resin.
+          const bool filler = air_volume < kEmpty * cell && !next_to_empty(air, k, j);
+          // A filler completes the medium: it carries the node's whole air volume.
+          P.push_back(node.x, node.y, 0.0, 0.0, rest_density, rest_density * (filler ? air_volume : weight * cell),
+                      ParticleKind::air, filler ? kFillerTag : -1);
           ++added;
         } else if (behind_vent > 1e-3 * cell) {
           const int vent = mold.vent_region(node, 1e300);
@@ -74,7 +89,7 @@ void set_surface_ghost_pressures(Particles& P, const NeighbourLists& lists, cons
     }
   }
   for (std::size_t a = 0; a < n; ++a) {
-    if (P.kind[a] != ParticleKind::air) continue;
+    if (P.kind[a] != ParticleKind::air || P.tag[a] == kFillerTag) continue;
     if (!std::isfinite(best[a])) {  // no resin within reach: it takes no part in the solve
       P.p[a] = s.capillary_pressure;
       continue;

@@ -54,7 +54,8 @@ void DarcySolver::assign_roles() {
   roles_.offset.assign(n, 0.0);
   std::size_t u = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool takes_part = P.kind[i] == ParticleKind::resin || (P.kind[i] == ParticleKind::wall && lists_.count(i) > 0);
+    const bool takes_part = P.kind[i] == ParticleKind::resin || (P.kind[i] == ParticleKind::wall && lists_.count(i) > 0) ||
+                            (P.kind[i] == ParticleKind::air && P.tag[i] == kFillerTag);
     if (takes_part) roles_.unknown[i] = static_cast<int>(u++);
   }
   // One unknown per constant-velocity column: its pressure at the gate line.
@@ -89,7 +90,7 @@ void DarcySolver::assign_roles() {
     else if (k == 0 || columns[k - 1].gate != g) gate_slope_[g] += kGateSlopeRelaxation * (measured - gate_slope_[g]);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] == ParticleKind::air) {
+    if (P.kind[i] == ParticleKind::air && P.tag[i] != kFillerTag) {
       roles_.offset[i] = P.p[i];
     } else if (P.kind[i] == ParticleKind::inlet) {
       const auto k = static_cast<std::size_t>(P.tag[i]);
@@ -166,6 +167,8 @@ void DarcySolver::correct_density() {
     bool at_surface = false;
     for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
       const std::uint32_t j = lists_.indices[k];
+      // Fillers stand in for missing resin in the pressure solve; here their gap is what is corrected.
+      if (P.kind[j] == ParticleKind::air && P.tag[j] == kFillerTag) continue;
       sigma += P.m[j] / P.rho[j] * pair_kernels_.w[k];
       at_surface = at_surface || (P.kind[j] == ParticleKind::air && P.m[j] >= 0.99 * full_ghost_mass && pair_kernels_.w[k] != 0.0);
     }
@@ -234,7 +237,7 @@ void DarcySolver::step() {
   options.wants_list.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     options.group[i] = P.kind[i] == ParticleKind::wall ? 1 : 0;  // no wall-wall pairs
-    options.wants_list[i] = P.kind[i] == ParticleKind::air ? 0 : 1;
+    options.wants_list[i] = P.kind[i] == ParticleKind::air && P.tag[i] != kFillerTag ? 0 : 1;  // fillers are unknowns
   }
   lists_ = find_neighbours(P.x, P.y, options);
   compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
