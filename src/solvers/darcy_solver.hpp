@@ -8,7 +8,7 @@
 // may move, dt = C h / |v|max, some thousand times the weakly compressible solver's.
 // Units of the step: ghosts (boundary/darcy_ghosts), gate columns (boundary/darcy_gates), the pressure
 // system (physics/darcy_pressure_system), the velocity (physics/darcy_velocity), the linear solver
-// (solvers/linear_solver), particle shifting (physics/particle_shifting).
+// (solvers/linear_solver), particle shifting (physics/darcy_shifting).
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,7 +17,6 @@
 #include "boundary/darcy_gates.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "physics/darcy_pressure_system.hpp"
-#include "physics/flow_fields.hpp"
 #include "solvers/fill_solver.hpp"
 #include "solvers/linear_solver.hpp"
 #include "sph/kernel.hpp"
@@ -66,7 +65,6 @@ class DarcySolver final : public FillSolver {
   Particles particles_;        // walls first (never moved or removed), then gate buffers and resin
   NeighbourLists lists_;
   PairKernels pair_kernels_;
-  FlowFields fields_;          // particle shifting's scratch
   std::vector<double> mobility_, conductance_;
   PressureRoles roles_;
   PressureMatrix matrix_;
