@@ -345,28 +345,12 @@ std::string DarcySolver::check_health(double) const {
 
 FlowDiagnostics DarcySolver::diagnostics() const {
   const Particles& P = particles_;
-  FlowDiagnostics d;
+  FlowDiagnostics d = resin_diagnostics(P, derived_.model.spacing, derived_.model.rest_density, derived_.cavity_area);
   d.time = time_;
-  const double half = 0.5 * derived_.model.spacing;
-  d.front_xmin = d.front_ymin = 1e300;
-  d.front_xmax = d.front_ymax = -1e300;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != ParticleKind::resin) continue;
-    ++d.resin_particles;
-    d.resin_volume += P.m[i] / P.rho[i];
-    d.front_xmin = std::min(d.front_xmin, P.x[i] - half);
-    d.front_xmax = std::max(d.front_xmax, P.x[i] + half);
-    d.front_ymin = std::min(d.front_ymin, P.y[i] - half);
-    d.front_ymax = std::max(d.front_ymax, P.y[i] + half);
-    d.max_speed = std::max(d.max_speed, std::hypot(P.vx[i], P.vy[i]));
-  }
-  if (d.resin_particles == 0) d.front_xmin = d.front_xmax = d.front_ymin = d.front_ymax = std::nan("");
-  d.filled_fraction = d.resin_volume / derived_.cavity_area;
   d.gate_pressures = gates_.gate_pressures();
   d.gate_flow_rates = gates_.gate_flow_rates();
   d.injected_volume = injected_volume_;
   d.vented_volume = outflow_.vented_volume;
-  d.total_particles = P.size();
   d.leaked_particles = outflow_.leaked_particles;
   d.last_leak = outflow_.last_leak;
   return d;

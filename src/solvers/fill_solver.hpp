@@ -56,6 +56,11 @@ class FillSolver {
   virtual void restore(const Particles& state, double time, long long steps) = 0;
 };
 
+// The resin's part of FlowDiagnostics, which both solvers share: particle count, volume, extent (the
+// centres +- spacing / 2; NaN without resin), largest speed and density variation, filled fraction.
+// The solver adds its time, gates and totals.
+FlowDiagnostics resin_diagnostics(const Particles& particles, double spacing, double rest_density, double cavity_area);
+
 // "wcsph" or "darcy" (simulation.solver).
 std::unique_ptr<FillSolver> make_fill_solver(const Case& c);
 
