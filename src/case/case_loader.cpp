@@ -71,18 +71,6 @@ void reject_unknown_top_level_entries(const TableReader& root) {
   root.fail(*unknown, "unknown top-level key" + case_detail::did_you_mean(*unknown, tables));
 }
 
-// p_c relative to ambient, the pressure at the front (eqs. 3-4 for "auto"), whatever the method.
-double front_pressure(const Case& c) {
-  switch (c.capillary.mode) {
-    case CapillaryMode::off: return 0.0;
-    case CapillaryMode::fixed: return c.capillary.pressure;
-    case CapillaryMode::automatic:
-      return capillary_pressure_from_pores(c.resin.surface_tension, c.resin.contact_angle_deg,
-                                           c.preform.permeability, c.preform.porosity);
-  }
-  return 0.0;
-}
-
 Case read_case(const TomlValue& tree, const std::string& name) {
   const TableReader root(&tree, "", name);
   reject_unknown_top_level_entries(root);
@@ -97,7 +85,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));
   result.mold = std::move(mold.geometry);
   const case_detail::GateContext gate_context{std::move(mold.named_holes), result.simulation.solver,
-                                              front_pressure(result)};
+                                              case_capillary_pressure(result)};
   auto openings = case_detail::read_openings(root, gate_context);
   result.gates = std::move(openings.gates);
   result.vents = std::move(openings.vents);

@@ -5,6 +5,17 @@
 
 namespace lcmsph {
 
+double case_capillary_pressure(const Case& c) {
+  switch (c.capillary.mode) {
+    case CapillaryMode::off: return 0.0;
+    case CapillaryMode::fixed: return c.capillary.pressure;
+    case CapillaryMode::automatic:
+      return capillary_pressure_from_pores(c.resin.surface_tension, c.resin.contact_angle_deg,
+                                           c.preform.permeability, c.preform.porosity);
+  }
+  return 0.0;
+}
+
 double capillary_pressure_from_pores(double surface_tension, double contact_angle_deg, double permeability,
                                      double porosity) {
   const double pore_radius = std::sqrt(8.0 * permeability / porosity);

@@ -1,6 +1,7 @@
 #pragma once
 #include "boundary/air_lattice.hpp"
 #include "physics/flow_fields.hpp"
+#include "case/case.hpp"
 #include "sph/kernel.hpp"
 
 namespace lcmsph {
@@ -8,6 +9,10 @@ namespace lcmsph {
 // Eqs. (3)-(4): p_c = -2 gamma cos(theta) / r_c with r_c = sqrt(8 K / eps). Negative for a wetting resin.
 double capillary_pressure_from_pores(double surface_tension, double contact_angle_deg, double permeability,
                                      double porosity);
+
+// The case's p_c relative to ambient, the pressure at the front: 0 when off, the imposed value, or
+// eqs. (3)-(4) for "auto" (whatever capillary.method carries it).
+double case_capillary_pressure(const Case& c);
 
 // Eq. (19) colour gradient at particle i: n_i = sum_j V_j (c_j - c_i) grad_i W_ij, with c = 1 for resin,
 // walls and gate buffer and c = 0 for the virtual (air) particles, so only the air contributes:

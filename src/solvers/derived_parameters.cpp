@@ -25,17 +25,6 @@ double lattice_gradient_moment(KernelType type, double ratio) {
 
 namespace {
 
-double capillary_pressure_of(const Case& c) {
-  switch (c.capillary.mode) {
-    case CapillaryMode::off: return 0.0;
-    case CapillaryMode::fixed: return c.capillary.pressure;
-    case CapillaryMode::automatic:
-      return capillary_pressure_from_pores(c.resin.surface_tension, c.resin.contact_angle_deg,
-                                           c.preform.permeability, c.preform.porosity);
-  }
-  return 0.0;
-}
-
 // Eq. (14): c_s^2 ~ max(U^2/zeta, mu U/(rho L zeta), F L/zeta) with the body force F covering the Darcy
 // drag eps mu U/(K rho) and gravity, plus |p_c - datum|/(rho zeta) so that the capillary tension that the
 // CSF force carries stays within zeta (zero with the background-pressure method).
@@ -123,7 +112,7 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
   m.gravity = c.simulation.gravity;
   m.darcy = c.sph.darcy;
   m.viscous = c.sph.viscosity;
-  m.capillary_pressure = capillary_pressure_of(c);
+  m.capillary_pressure = case_capillary_pressure(c);
   m.pressure_datum = c.capillary.method == CapillaryMethod::background ? m.capillary_pressure : 0.0;
   d.gradient_moment = lattice_gradient_moment(c.sph.kernel, c.sph.smoothing_ratio);
   m.gradient_correction = 1.0 / d.gradient_moment;
