@@ -59,6 +59,14 @@ double DarcyGates::depth(std::size_t column, Vec2 x) const {
   return -dot(x - c.base, c.normal);
 }
 
+double DarcyGates::continuation_depth(std::size_t column, Vec2 x) const {
+  const GateColumn& c = columns_[column];
+  const Opening& o = gates_[c.gate];
+  if (!o.is_circle()) return -dot(x - c.base, c.normal);
+  const double r = std::max(norm(x - o.centre), 0.1 * o.radius);
+  return o.radius * std::log(o.radius / r);
+}
+
 double DarcyGates::buffer_area(std::size_t column, Vec2 x) const {
   const GateColumn& c = columns_[column];
   const Opening& o = gates_[c.gate];
@@ -89,6 +97,8 @@ void DarcyGates::advance(Particles& P, double dt) const {
     P.vy[i] = c.velocity * c.normal.y;
     P.x[i] += P.vx[i] * dt;
     P.y[i] += P.vy[i] * dt;
+    // A ring particle of a port stands for the area of its ring, which grows as it moves out.
+    if (gates_[c.gate].is_circle()) P.m[i] = P.rho[i] * buffer_area(static_cast<std::size_t>(P.tag[i]), {P.x[i], P.y[i]});
   }
 }
 

@@ -52,6 +52,11 @@ class DarcyGates {
   DarcyConversion convert_and_refill(Particles& particles, double rest_density);
 
   double depth(std::size_t column, Vec2 x) const;  // distance behind the gate line (> 0 in the buffer)
+  // The distance over which the field behind the gate line continues with the gate's normal gradient:
+  // the depth behind a segment; r0 ln(r0 / r) inside a port of radius r0, where the field of a radial
+  // flow continues logarithmically (a linear continuation would read low at the inner rings, and the
+  // port would need a higher pressure to deliver its flux).
+  double continuation_depth(std::size_t column, Vec2 x) const;
   bool pressure_driven(std::size_t column) const { return specs_[columns_[column].gate].drive == GateDrive::pressure; }
   const GateSpec& spec(std::size_t column) const { return specs_[columns_[column].gate]; }
   const Opening& opening(std::size_t column) const { return gates_[columns_[column].gate]; }

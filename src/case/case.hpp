@@ -104,7 +104,7 @@ struct DarcySettings {
   double courant = 0.25;                   // C of dt = C h / |v|max
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
   double tolerance = 1e-8;                 // relative residual of the pressure solve
-  double shifting = 0.5;                   // A of the particle shifting; 0: off
+  double shifting = 2.0;                   // A of the particle shifting; 0: off
   std::optional<double> max_time_step;     // s; none: only the Courant limit
 };
 

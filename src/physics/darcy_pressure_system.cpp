@@ -26,6 +26,23 @@ double lattice_kernel_sum(const Kernel& kernel, double dx) {
   return sum;
 }
 
+void laplacian_volumes(const Particles& P, const NeighbourLists& lists, const PairKernels& K, double self_weight,
+                       double lattice_sum, std::vector<double>& volume) {
+  const std::size_t n = P.size();
+  volume.resize(n);
+#pragma omp parallel for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    volume[i] = P.m[i] / P.rho[i];
+    if (P.kind[i] != ParticleKind::resin) continue;
+    double sigma = volume[i] * self_weight;
+    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+      const std::uint32_t j = lists.indices[k];
+      sigma += P.m[j] / P.rho[j] * K.w[k];
+    }
+    if (sigma > 0.0) volume[i] *= lattice_sum / sigma;
+  }
+}
+
 namespace {
 
 bool is_wall(const Particles& P, std::size_t i) { return P.kind[i] == ParticleKind::wall; }
@@ -33,14 +50,16 @@ bool is_wall(const Particles& P, std::size_t i) { return P.kind[i] == ParticleKi
 }  // namespace
 
 void pair_conductances(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
-                       const std::vector<double>& mobility, double kappa, std::vector<double>& g) {
+                       const std::vector<double>& mobility, const std::vector<double>& volume, double kappa,
+                       std::vector<double>& g) {
   g.assign(lists.indices.size(), 0.0);
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    const double vi = P.m[i] / P.rho[i];
+    const double vi = volume[i];
     for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
       const std::uint32_t j = lists.indices[k];
+      const double vj = volume[j];
       const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
       const double r2 = dx * dx + dy * dy;
       if (r2 == 0.0) continue;
@@ -48,7 +67,7 @@ void pair_conductances(const Particles& P, const NeighbourLists& lists, const Pa
       if (factor <= 0.0) continue;  // the quartic's tail (1.8 < r/h < 2) would give a negative conductance
       const double ki = mobility[i], kj = mobility[j];
       const double kij = 2.0 * ki * kj / (ki + kj);
-      double gij = 2.0 * kappa * vi * (P.m[j] / P.rho[j]) * kij * factor;
+      double gij = 2.0 * kappa * vi * vj * kij * factor;
       if (is_wall(P, i) != is_wall(P, j)) gij *= 0.5;
       g[k] = gij;
     }
@@ -123,3 +142,4 @@ std::vector<double> flux_from_kind(const Particles& P, const NeighbourLists& lis
 }
 
 }  // namespace lcmsph
+

@@ -3,6 +3,7 @@
 // particles: the symmetric SPH Laplacian of Cummins & Rudman (1999) with a per-pair mobility,
 // written as fluxes between pairs of particles,
 //   Q_ij = g_ij [p_i - p_j - rho g.(x_i - x_j)],   g_ij = 2 kappa V_i V_j k_ij max(0, -W'(r_ij) / r_ij),
+// (V from laplacian_volumes)
 // (resin volume per unit depth and time from i to j; k_ij the harmonic mean of k_i and k_j; kappa
 // normalises the kernel's second moment on the particle lattice to one, so that a uniform gradient G
 // carries exactly k G per unit width). The balance of each unknown is sum_j Q_ij = source_i, which is
@@ -40,9 +41,19 @@ struct PressureRoles {
   std::size_t unknowns = 0;
 };
 
+// The volumes V_i of the Laplacian: a resin particle's from its kernel sum, V_i = (m_i / rho_i) sigma_0 /
+// sigma_i with sigma_i = sum_j (m_j / rho_j) W_ij over its whole list (resin, walls, buffers, ghosts and
+// fillers, which complete its support) and sigma_0 the lattice's; m / rho for everything else. Where a
+// spreading flow has bunched the resin (rows pack along the streamlines near a gate) the mass volumes
+// would count the bunched region's pairs at full weight, over-conduct and lower the gate pressure (case 1
+// at 1 mm: -17 % against the finite-volume oracle, -2 % with these volumes); on the lattice they are m / rho.
+void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
+                       double self_weight, double lattice_sum, std::vector<double>& volume);
+
 // g_ij for every list entry (CSR, aligned with lists.indices); 0 for pairs that take no part.
 void pair_conductances(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
-                       const std::vector<double>& mobility, double kappa, std::vector<double>& g);
+                       const std::vector<double>& mobility, const std::vector<double>& volume, double kappa,
+                       std::vector<double>& g);
 
 using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 

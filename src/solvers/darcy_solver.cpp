@@ -95,7 +95,7 @@ void DarcySolver::assign_roles() {
     } else if (P.kind[i] == ParticleKind::inlet) {
       const auto k = static_cast<std::size_t>(P.tag[i]);
       const GateColumn& col = columns[k];
-      const double s = gates_.depth(k, {P.x[i], P.y[i]});
+      const double s = gates_.continuation_depth(k, {P.x[i], P.y[i]});
       // The normal gradient behind the gate: -dp/dn = q / (k w) - rho g.n (Darcy), the column's flux q
       // being imposed (velocity gates) or the last solve's (pressure gates).
       const double slope = (gates_.pressure_driven(k) ? gate_slope_[col.gate] : col.flux / col.width / mobility) -
@@ -242,7 +242,8 @@ void DarcySolver::step() {
   lists_ = find_neighbours(P.x, P.y, options);
   compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
   mobility_.assign(n, model.permeability / model.viscosity);
-  pair_conductances(P, lists_, pair_kernels_, mobility_, kappa_, conductance_);
+  laplacian_volumes(P, lists_, pair_kernels_, kernel_.value(0.0), lattice_density_, volume_);
+  pair_conductances(P, lists_, pair_kernels_, mobility_, volume_, kappa_, conductance_);
 
   const Vec2 rho_g = model.rest_density * model.gravity;
   double max_speed = 0.0;

@@ -65,7 +65,7 @@ class DarcySolver final : public FillSolver {
   Particles particles_;        // walls first (never moved or removed), then gate buffers and resin
   NeighbourLists lists_;
   PairKernels pair_kernels_;
-  std::vector<double> mobility_, conductance_;
+  std::vector<double> mobility_, conductance_, volume_;
   PressureRoles roles_;
   PressureMatrix matrix_;
   Eigen::VectorXd rhs_, solution_, density_potential_;
