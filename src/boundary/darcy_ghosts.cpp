@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace lcmsph {
 
@@ -10,11 +11,54 @@ namespace {
 constexpr double kAirThreshold = 0.25;  // air fraction of a node below which it is resin (bulk noise)
 constexpr double kEmpty = 0.99;         // air fraction of an empty node
 
-bool next_to_empty(const AirLattice& air, long i, long j) {
+bool is_empty(const AirLattice& air, long i, long j) {
+  return air.ambient_volume(i, j) >= kEmpty * air.spacing() * air.spacing();
+}
+
+// Empty nodes that are not air: an enclosed region of empty nodes (4-connected) with no node behind a
+// vent, inside the resin, smaller than the kernel's support disc (which could not resolve it as air
+// anyway: largest_gap nodes). Where the particles stream apart (beside a gate, along the wall next to
+// it) a gap can open a few whole nodes; read as air it put the front pressure next to the gate (case 1
+// at darcy.courant = 0.5: the gate pressure fell by a quarter for single steps, a strip of five empty
+// nodes along the wall beside the gate).
+std::vector<std::uint8_t> enclosed_gaps(const AirLattice& air, std::size_t largest_gap) {
+  const long nx = air.nx(), ny = air.ny();
   const double cell = air.spacing() * air.spacing();
+  std::vector<std::uint8_t> gap(static_cast<std::size_t>(nx * ny), 0), seen(gap.size(), 0);
+  std::vector<long> component, stack;
+  for (long start = 0; start < nx * ny; ++start) {
+    if (seen[start] || !is_empty(air, start % nx, start / nx)) continue;
+    component.clear();
+    stack.assign(1, start);
+    seen[start] = 1;
+    bool is_air = false;
+    while (!stack.empty()) {
+      const long c = stack.back();
+      stack.pop_back();
+      component.push_back(c);
+      const long i = c % nx, j = c / nx;
+      if (air.ambient_volume(i, j) - air.air_volume(i, j) > 1e-3 * cell || i == 0 || j == 0 || i == nx - 1 || j == ny - 1)
+        is_air = true;  // reaches the ambient region behind a vent or the lattice's edge
+      const long next[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+      for (const auto& q : next) {
+        if (q[0] < 0 || q[1] < 0 || q[0] >= nx || q[1] >= ny) continue;
+        const long d = q[1] * nx + q[0];
+        if (seen[d] || !is_empty(air, q[0], q[1])) continue;
+        seen[d] = 1;
+        stack.push_back(d);
+      }
+      if (component.size() > largest_gap) is_air = true;
+    }
+    if (!is_air)
+      for (const long c : component) gap[c] = 1;
+  }
+  return gap;
+}
+
+bool next_to_empty(const AirLattice& air, const std::vector<std::uint8_t>& gap, long i, long j) {
   for (long b = std::max(0L, j - 1); b <= std::min(air.ny() - 1, j + 1); ++b)
     for (long a = std::max(0L, i - 1); a <= std::min(air.nx() - 1, i + 1); ++a)
-      if (air.ambient_volume(a, b) >= kEmpty * cell) return true;
+      if (is_empty(air, a, b) && !gap[b * air.nx() + a]) return true;
   return false;
 }
 }  // namespace
@@ -26,6 +70,8 @@ std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mol
   const double r2 = radius * radius, dx = air.spacing(), cell = dx * dx;
   const std::size_t n = P.size();
   std::size_t added = 0;
+  const auto support_nodes = static_cast<std::size_t>(std::numbers::pi * r2 / cell);
+  const std::vector<std::uint8_t> gap = enclosed_gaps(air, support_nodes);
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const Vec2 x{P.x[i], P.y[i]};
@@ -49,7 +95,7 @@ std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mol
           // A thin spot with no empty node next to it is a gap in the resin that a stretched particle
           // lattice has opened, not air: it becomes a filler node (tag -2), an unknown of the pressure
           // solve like resin, so the preform there conducts and no sink at p_c sits inside the resin.
-          const bool filler = air_volume < kEmpty * cell && !next_to_empty(air, k, j);
+          const bool filler = gap[static_cast<std::size_t>(j * nx + k)] || (air_volume < kEmpty * cell && !next_to_empty(air, gap, k, j));
           // A filler completes the medium: it carries the node's whole air volume.
           P.push_back(node.x, node.y, 0.0, 0.0, rest_density, rest_density * (filler ? air_volume : weight * cell),
                       ParticleKind::air, filler ? kFillerTag : -1);

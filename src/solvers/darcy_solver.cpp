@@ -53,7 +53,19 @@ void DarcySolver::assign_roles() {
   roles_.unknown.assign(n, -1);
   roles_.offset.assign(n, 0.0);
   std::size_t u = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  // Unknowns numbered row by row of the lattice, not in storage order (walls first, new resin last):
+  // a banded matrix, which the incomplete Cholesky factor approximates far better and the
+  // matrix-vector products read in order.
+  const double inv_dx = 1.0 / derived_.model.spacing;
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
+  std::vector<std::int64_t>& key = order_key_;
+  key.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    key[i] = static_cast<std::int64_t>(std::floor(P.y[i] * inv_dx)) * (std::int64_t{1} << 32) +
+             static_cast<std::int64_t>(std::floor(P.x[i] * inv_dx));
+  std::sort(order_.begin(), order_.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
+  for (const std::uint32_t i : order_) {
     const bool takes_part = P.kind[i] == ParticleKind::resin || (P.kind[i] == ParticleKind::wall && lists_.count(i) > 0) ||
                             (P.kind[i] == ParticleKind::air && P.tag[i] == kFillerTag);
     if (takes_part) roles_.unknown[i] = static_cast<int>(u++);

@@ -73,6 +73,8 @@ class DarcySolver final : public FillSolver {
   std::unique_ptr<PressureLinearSolver> linear_;
   LinearSolveReport last_solve_;
   std::vector<std::uint8_t> stamp_;
+  std::vector<std::uint32_t> order_;  // particles in lattice row order, for numbering the unknowns
+  std::vector<std::int64_t> order_key_;
   std::vector<double> gate_slope_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m
   OutflowTotals outflow_;
   double kappa_ = 1.0;
