@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds lcmsph (Release, in build/) and runs the paper's single-gate case (case 1, section 6.1),
-# examples/paper/case1_single_gate.toml, for its first 1.2 s (half filled, just before resin reaches a
-# vent; about two minutes on 2 cores) into runs/case1_single_gate, and draws its figures.
-# The whole fill (about 4 s simulated, 20 minutes) is the same command without the --set.
+# Builds lcmsph (Release, in build/) and runs the paper's single-gate case (case 1, section 6.1) to the
+# full fill (99 %, about 4.3 s simulated) with the Darcy-projection solver,
+# examples/darcy/case1_single_gate.toml (some seconds on 2 cores), into runs/case1_single_gate, and
+# draws its figures. The paper's weakly compressible solver on the same case is
+# examples/paper/case1_single_gate.toml (about 30 minutes for the whole fill).
 # Usage: bash scripts/run_example.sh   (from anywhere; installs missing Debian packages first)
 set -euo pipefail
 
@@ -17,7 +18,8 @@ cmake --build "$root/build" -j 2 --target lcmsph
 cd "$root"
 out="runs/case1_single_gate"
 status=0
-build/lcmsph run examples/paper/case1_single_gate.toml --out "$out" --set simulation.end_time=1.2 --plot || status=$?
+rm -rf "$out"  # a fresh run each time
+build/lcmsph run examples/darcy/case1_single_gate.toml --out "$out" --plot || status=$?
 echo
 echo "results in $root/$out:"
 echo "  figures/         snapshots, wetted fraction, gate pressure and fill-time map (PNG)"

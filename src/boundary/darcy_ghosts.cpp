@@ -135,7 +135,7 @@ void set_surface_ghost_pressures(Particles& P, const NeighbourLists& lists, cons
     }
   }
   for (std::size_t a = 0; a < n; ++a) {
-    if (P.kind[a] != ParticleKind::air || P.tag[a] == kFillerTag) continue;
+    if (P.kind[a] != ParticleKind::air) continue;
     if (!std::isfinite(best[a])) {  // no resin within reach: it takes no part in the solve
       P.p[a] = s.capillary_pressure;
       continue;
@@ -143,6 +143,10 @@ void set_surface_ghost_pressures(Particles& P, const NeighbourLists& lists, cons
     const std::size_t r = nearest[a];
     const Vec2 grad{s.rho_g.x - s.darcy_coefficient * P.vx[r], s.rho_g.y - s.darcy_coefficient * P.vy[r]};
     const Vec2 offset{P.x[a] - P.x[r], P.y[a] - P.y[r]};
+    if (P.tag[a] == kFillerTag) {  // an unknown: the resin's field continued is its first guess
+      P.p[a] = P.p[r] + dot(grad, offset);
+      continue;
+    }
     if (P.tag[a] >= 0) {
       const Opening& vent = mold.vents()[static_cast<std::size_t>(P.tag[a])];
       const double resin_depth = -dot(Vec2{P.x[r], P.y[r]} - vent.from, vent.inward_normal);

@@ -42,7 +42,8 @@ struct SurfacePressure {
 //     p = p_c and its normal is -grad p / |grad p|, half a spacing ahead of r);
 //   behind a vent the resin has reached (r within a spacing of the vent line): p = -s grad p_r . n,
 //     s the depth behind the vent line, n its inward normal (ambient pressure on the line);
-//   behind a vent not reached yet: as unwetted cavity (it is air).
+//   behind a vent not reached yet: as unwetted cavity (it is air);
+//   filler nodes (unknowns): p = p_r + grad p_r . (x - x_r), the first guess of the solve.
 void set_surface_ghost_pressures(Particles& particles, const NeighbourLists& lists, const Mold& mold,
                                  const SurfacePressure& surface);
 

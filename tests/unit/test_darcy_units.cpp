@@ -1,0 +1,161 @@
+// Units of the Darcy-projection solver on hand-made particle sets: the Laplacian's volumes and
+// normalisation (physics/darcy_pressure_system) and the classification of empty nodes into air and
+// gaps (boundary/darcy_ghosts).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "boundary/air_lattice.hpp"
+#include "boundary/darcy_ghosts.hpp"
+#include "case/case_loader.hpp"
+#include "geometry/mold.hpp"
+#include "geometry/seeding.hpp"
+#include "physics/darcy_pressure_system.hpp"
+#include "sph/kernel.hpp"
+#include "sph/neighbour_search.hpp"
+#include "sph/pair_kernels.hpp"
+
+namespace {
+
+using namespace lcmsph;
+
+constexpr double kDx = 1e-3;
+constexpr double kRho = 1000.0;
+
+// A square block of resin on the lattice (n x n particles, spacing dx, y scaled by `squeeze`).
+Particles block(int n, double squeeze) {
+  Particles P;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      P.push_back((i + 0.5) * kDx, squeeze * (j + 0.5) * kDx, 0.0, 0.0, kRho, kRho * kDx * kDx, ParticleKind::resin, 0);
+  return P;
+}
+
+struct Pairs {
+  NeighbourLists lists;
+  PairKernels kernels;
+};
+
+Pairs pairs(const Particles& P, const Kernel& kernel) {
+  NeighbourSearchOptions options;
+  options.radius = kernel.support();
+  Pairs p;
+  p.lists = find_neighbours(P.x, P.y, options);
+  compute_pair_kernels(P, p.lists, kernel, p.kernels);
+  return p;
+}
+
+// Two supports inside the block: the particles whose neighbours all have complete supports (the block
+// has no ghosts round it, so its edge particles' kernel-sum volumes are larger).
+bool interior(const Particles& P, std::size_t i, int n, double squeeze, const Kernel& kernel) {
+  const double m = 2.0 * kernel.support();
+  const double lo = m, hi_x = n * kDx - m, hi_y = squeeze * n * kDx - m;
+  return P.x[i] > lo && P.x[i] < hi_x && P.y[i] > lo && P.y[i] < hi_y;
+}
+
+TEST(DarcyLaplacian, KernelSumVolumesAreTheLatticeCellAndFollowACompression) {
+  const Kernel kernel(KernelType::quartic, 1.5 * kDx, 2);
+  const double sigma0 = lattice_kernel_sum(kernel, kDx);
+  for (double squeeze : {1.0, 0.9}) {
+    const Particles P = block(20, squeeze);
+    const Pairs p = pairs(P, kernel);
+    std::vector<double> volume;
+    laplacian_volumes(P, p.lists, p.kernels, kernel.value(0.0), sigma0, volume);
+    int checked = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!interior(P, i, 20, squeeze, kernel)) continue;
+      // On the lattice exactly the cell; squeezed by 10 % in y, the kernel sum reads the packing.
+      EXPECT_NEAR(volume[i], squeeze * kDx * kDx, (squeeze == 1.0 ? 1e-12 : 0.01) * kDx * kDx) << "squeeze " << squeeze;
+      ++checked;
+    }
+    EXPECT_GT(checked, 40);
+  }
+}
+
+TEST(DarcyLaplacian, ConductancesGiveTheLaplacianOfAQuadraticField) {
+  // sum_j g_ij (p_j - p_i) = V_i div(k grad p) = 2 k V_i for p = x^2 (and for p = y^2), on the lattice.
+  const Kernel kernel(KernelType::quartic, 1.5 * kDx, 2);
+  const Particles P = block(20, 1.0);
+  const Pairs p = pairs(P, kernel);
+  const double k = 1e-8;  // K / mu, m^2 / (Pa s)
+  std::vector<double> volume, g;
+  laplacian_volumes(P, p.lists, p.kernels, kernel.value(0.0), lattice_kernel_sum(kernel, kDx), volume);
+  pair_conductances(P, p.lists, p.kernels, std::vector<double>(P.size(), k), volume,
+                    laplacian_normalisation(kernel, kDx), g);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!interior(P, i, 20, 1.0, kernel)) continue;
+    double lx = 0.0, ly = 0.0;
+    for (std::uint32_t e = p.lists.offsets[i]; e < p.lists.offsets[i + 1]; ++e) {
+      const std::uint32_t j = p.lists.indices[e];
+      lx += g[e] * (P.x[j] * P.x[j] - P.x[i] * P.x[i]);
+      ly += g[e] * (P.y[j] * P.y[j] - P.y[i] * P.y[i]);
+    }
+    EXPECT_NEAR(lx, 2.0 * k * volume[i], 1e-9 * 2.0 * k * volume[i]);
+    EXPECT_NEAR(ly, 2.0 * k * volume[i], 1e-9 * 2.0 * k * volume[i]);
+  }
+}
+
+// A 3 cm square mold full of resin on its lattice but for the nodes `hole` says are empty.
+std::size_t count_tag(const Particles& P, std::int32_t tag) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) n += P.kind[i] == ParticleKind::air && P.tag[i] == tag;
+  return n;
+}
+
+template <class Hole>
+Particles mold_with_hole(const Mold& mold, const Lattice& lattice, const AirLattice& air_template, Hole hole,
+                         AirLattice& air) {
+  Particles P;
+  for (const Vec2& x : seed_cavity_nodes(mold, lattice))
+    if (!hole(x)) P.push_back(x.x, x.y, 0.0, 0.0, kRho, kRho * kDx * kDx, ParticleKind::resin, 0);
+  air = air_template;
+  air.update(P);
+  return P;
+}
+
+TEST(DarcyGhosts, AnEnclosedEmptyNodeIsAGapAndALargeEmptyRegionIsAir) {
+  const Case c = load_case_from_string(R"([simulation]
+solver = "darcy"
+end_time = 1
+output_interval = 0.1
+[resin]
+viscosity = 0.1
+density = 1000
+[preform]
+porosity = 0.5
+permeability = 1e-9
+[sph]
+spacing = 0.001
+[mold]
+outline = [[0, 0], [0.03, 0], [0.03, 0.03], [0, 0.03]]
+[[gate]]
+name = "in"
+from = [0, 0]
+to = [0, 0.03]
+velocity = 0.01
+)",
+                                       "gaps.toml");
+  const Mold mold(c.mold, c.gates, c.vents);
+  const Lattice lattice = make_lattice(mold, kDx);
+  const Kernel kernel(KernelType::quartic, 1.5 * kDx, 2);
+  const AirLattice empty_air = make_air_lattice(mold, lattice, 4);
+  std::vector<std::uint8_t> stamp;
+
+  // One node missing in the middle: a gap (a filler), no air ghost at p_c inside the resin.
+  AirLattice air;
+  Particles P = mold_with_hole(mold, lattice, empty_air, [](Vec2 x) {
+    return std::abs(x.x - 0.0155) < 1e-6 && std::abs(x.y - 0.0155) < 1e-6;
+  }, air);
+  append_surface_ghosts(P, air, mold, kernel.support(), kRho, stamp);
+  EXPECT_GE(count_tag(P, kFillerTag), 1u);
+  EXPECT_EQ(count_tag(P, -1), 0u);
+
+  // An 8 x 8 node region missing (larger than the support disc, about 28 nodes): air, with front ghosts.
+  P = mold_with_hole(mold, lattice, empty_air, [](Vec2 x) {
+    return x.x > 0.011 && x.x < 0.019 && x.y > 0.011 && x.y < 0.019;
+  }, air);
+  append_surface_ghosts(P, air, mold, kernel.support(), kRho, stamp);
+  EXPECT_GT(count_tag(P, -1), 50u);
+}
+
+}  // namespace
