@@ -67,6 +67,29 @@ double DarcyGates::continuation_depth(std::size_t column, Vec2 x) const {
   return o.radius * std::log(o.radius / r);
 }
 
+void DarcyGates::cut_pairs_outside_gates(const Particles& P, const NeighbourLists& lists,
+                                         std::vector<double>& g) const {
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+      const std::uint32_t j = lists.indices[k];
+      const bool i_buffer = P.kind[i] == ParticleKind::inlet, j_buffer = P.kind[j] == ParticleKind::inlet;
+      if (i_buffer == j_buffer || g[k] == 0.0) continue;
+      const std::size_t b = i_buffer ? i : j, o = i_buffer ? j : i;
+      const Opening& gate = gates_[columns_[static_cast<std::size_t>(P.tag[b])].gate];
+      if (gate.is_circle()) continue;
+      const Vec2 xb{P.x[b], P.y[b]}, xo{P.x[o], P.y[o]};
+      const double behind = -dot(xb - gate.from, gate.inward_normal);  // buffer's depth behind the line
+      const double inside = dot(xo - gate.from, gate.inward_normal);   // the other's depth in front
+      // Where the segment from b to o crosses the gate line (o on the line or behind it: o itself).
+      const Vec2 crossing = behind + inside > 0.0 && inside > 0.0 ? xb + (behind / (behind + inside)) * (xo - xb) : xo;
+      const double along = dot(crossing - gate.from, gate.tangent);
+      if (along < 0.0 || along > gate.width) g[k] = 0.0;
+    }
+  }
+}
+
 double DarcyGates::buffer_area(std::size_t column, Vec2 x) const {
   const GateColumn& c = columns_[column];
   const Opening& o = gates_[c.gate];

@@ -19,6 +19,7 @@
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
+#include "sph/neighbour_search.hpp"
 #include "sph/particles.hpp"
 
 namespace lcmsph {
@@ -57,6 +58,15 @@ class DarcyGates {
   // flow continues logarithmically (a linear continuation would read low at the inner rings, and the
   // port would need a higher pressure to deliver its flux).
   double continuation_depth(std::size_t column, Vec2 x) const;
+
+  // A buffer particle stands for the preform behind its gate, so it conducts only to what it sees
+  // through the gate: a pair of a buffer particle and any other whose segment crosses the gate line
+  // outside the gate (past its ends, through the wall beside it) gets g = 0. Without this the columns
+  // at a segment gate's ends feed the resin beside the gate across the wall, over a kernel support:
+  // in effect a wider gate (case 1 at 1 mm: gate pressure -2.4 % of the finite-volume oracle; with it
+  // +0.3 %). Ports (circle gates) are whole circles: nothing to cut.
+  void cut_pairs_outside_gates(const Particles& particles, const NeighbourLists& lists,
+                               std::vector<double>& conductance) const;
   bool pressure_driven(std::size_t column) const { return specs_[columns_[column].gate].drive == GateDrive::pressure; }
   const GateSpec& spec(std::size_t column) const { return specs_[columns_[column].gate]; }
   const Opening& opening(std::size_t column) const { return gates_[columns_[column].gate]; }

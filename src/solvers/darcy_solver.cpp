@@ -256,6 +256,7 @@ void DarcySolver::step() {
   mobility_.assign(n, model.permeability / model.viscosity);
   laplacian_volumes(P, lists_, pair_kernels_, kernel_.value(0.0), lattice_density_, volume_);
   pair_conductances(P, lists_, pair_kernels_, mobility_, volume_, kappa_, conductance_);
+  gates_.cut_pairs_outside_gates(P, lists_, conductance_);
 
   const Vec2 rho_g = model.rest_density * model.gravity;
   double max_speed = 0.0;
