@@ -142,4 +142,3 @@ std::vector<double> flux_from_kind(const Particles& P, const NeighbourLists& lis
 }
 
 }  // namespace lcmsph
-

@@ -46,7 +46,7 @@ struct PressureRoles {
 // fillers, which complete its support) and sigma_0 the lattice's; m / rho for everything else. Where a
 // spreading flow has bunched the resin (rows pack along the streamlines near a gate) the mass volumes
 // would count the bunched region's pairs at full weight, over-conduct and lower the gate pressure (case 1
-// at 1 mm: -17 % against the finite-volume oracle, -2 % with these volumes); on the lattice they are m / rho.
+// at 1 mm: 17-23 % below the finite-volume oracle's with mass volumes); on the lattice they are m / rho.
 void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                        double self_weight, double lattice_sum, std::vector<double>& volume);
 

@@ -10,8 +10,25 @@
 #include <stdexcept>
 
 #include "geometry/seeding.hpp"
+#include "physics/capillary_csf.hpp"
 
 namespace lcmsph::oracle {
+
+DarcyFillSettings settings_from_case(const Case& c) {
+  DarcyFillSettings s;
+  s.porosity = c.preform.porosity;
+  s.permeability = c.preform.permeability;
+  s.viscosity = c.resin.viscosity;
+  s.front_pressure = case_capillary_pressure(c);
+  s.spacing = c.sph.spacing;
+  for (const GateSpec& g : c.gates) {
+    const bool pressure = g.drive == GateDrive::pressure;
+    s.gate_values.push_back(pressure ? g.pressure : g.velocity);
+    s.pressure_driven.push_back(pressure);
+  }
+  return s;
+}
+
 
 namespace {
 constexpr double kFull = 1.0 - 1e-12;

@@ -15,6 +15,7 @@
 #include <array>
 #include <vector>
 
+#include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/vec2.hpp"
 
@@ -31,6 +32,10 @@ struct DarcyFillSettings {
   std::vector<double> gate_values;
   std::vector<bool> pressure_driven;
 };
+
+// The settings of a case: its preform, resin, front pressure (p_c), lattice spacing and gates (each at
+// its velocity or its pressure, as the case drives it).
+DarcyFillSettings settings_from_case(const Case& c);
 
 struct DarcyFillState {
   double time = 0.0;

@@ -107,14 +107,7 @@ TEST(DarcyCase1, GatePressureAndFillTimesMatchTheFiniteVolumeOracle) {
   darcy.simulation.solver = "darcy";
   DarcySolver s(darcy);
   const Mold mold(c.mold, c.gates, c.vents);
-  oracle::DarcyFillSettings settings;
-  settings.porosity = c.preform.porosity;
-  settings.permeability = c.preform.permeability;
-  settings.viscosity = c.resin.viscosity;
-  settings.spacing = c.sph.spacing;
-  settings.gate_values = {c.gates[0].velocity};
-  settings.pressure_driven = {false};
-  oracle::DarcyFillOracle fv(mold, settings);
+  oracle::DarcyFillOracle fv(mold, oracle::settings_from_case(c));
   FillTimeMap map(mold, make_lattice(mold, c.sph.spacing));
 
   for (double fraction : {0.25, 0.50, 0.75}) {

@@ -18,14 +18,7 @@ using namespace lcmsph;
 TEST(DarcyFillOracleCase1, FillsAtUwAndSymmetrically) {
   const Case c = load_case(std::string(LCMSPH_EXAMPLES) + "/paper/case1_single_gate.toml", {});
   const Mold mold(c.mold, c.gates, c.vents);
-  oracle::DarcyFillSettings s;
-  s.porosity = c.preform.porosity;
-  s.permeability = c.preform.permeability;
-  s.viscosity = c.resin.viscosity;
-  s.spacing = c.sph.spacing;
-  s.gate_values = {c.gates[0].velocity};
-  s.pressure_driven = {false};
-  oracle::DarcyFillOracle fv(mold, s);
+  oracle::DarcyFillOracle fv(mold, oracle::settings_from_case(c));
   double t_vent = -1.0;
   for (double t = 0.05; t <= 1.6 + 1e-9; t += 0.05) {
     fv.run_until(t);
