@@ -27,7 +27,7 @@ void case1_darcy_fill(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   long long steps = 0;
   for (auto _ : state) {
-    // The README's main job: case 1 by the Darcy solver, to 99 % filled (about 4.2 s simulated).
+    // The README's main job: case 1 by the Darcy solver, to 99 % filled (about 4.3 s simulated).
     const lcmsph::Case c = lcmsph::load_case(std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml");
     const auto solver = lcmsph::make_fill_solver(c);
     while (solver->filled_fraction() < c.simulation.fill_threshold && solver->time() < c.simulation.end_time)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds lcmsph (Release, in build/) and runs the paper's single-gate case (case 1, section 6.1) to the
-# full fill (99 %, about 4.2 s simulated) with the Darcy-projection solver,
+# full fill (99 %, about 4.3 s simulated) with the Darcy-projection solver,
 # examples/darcy/case1_single_gate.toml (some seconds on 2 cores), into runs/case1_single_gate, and
 # draws its figures. The paper's weakly compressible solver on the same case is
 # examples/paper/case1_single_gate.toml (about 30 minutes for the whole fill).

@@ -77,9 +77,9 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
              m.gradient_correction);
   fmt::print("  wall layers        {}; gate buffer layers {}\n", d.wall_layers, d.inlet_layers);
   if (darcy) {
-    // No sound speed: the Darcy solver is incompressible; its step follows the largest speed.
-    fmt::print("  time step dt       about {:.4g} s (darcy.courant h / U{}); the solver follows the largest "
-               "speed\n", d.darcy_time_step, c->darcy.max_time_step ? ", at most darcy.max_time_step" : "");
+    // No sound speed: the Darcy solver is incompressible; its step follows the front's speed.
+    fmt::print("  time step dt       about {:.4g} s (darcy.courant h / U{}); the solver follows the front's "
+               "speed (and half the largest)\n", d.darcy_time_step, c->darcy.max_time_step ? ", at most darcy.max_time_step" : "");
     const auto steps = static_cast<long long>(std::ceil(c->simulation.end_time / d.darcy_time_step));
     fmt::print("  steps to end time  about {} (end time {:.4g} s)\n", steps, c->simulation.end_time);
   } else {

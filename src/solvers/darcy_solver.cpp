@@ -217,8 +217,29 @@ void DarcySolver::correct_density() {
   }
 }
 
-double DarcySolver::next_time_step(double max_speed) const {
-  const double speed = std::max(max_speed, gates_.max_velocity());
+// The largest speed of a resin particle at the front (one with an air ghost in its support).
+double DarcySolver::front_speed() const {
+  const Particles& P = particles_;
+  double speed = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    bool at_front = false;
+    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1] && !at_front; ++k) {
+      const std::uint32_t j = lists_.indices[k];
+      at_front = P.kind[j] == ParticleKind::air && P.tag[j] != kFillerTag;
+    }
+    if (at_front) speed = std::max(speed, std::hypot(P.vx[i], P.vy[i]));
+  }
+  return speed;
+}
+
+// dt = C h / max(|v|front, |v|max / 2): the front moves at most C h per step, where the free surface
+// is found again; the interior, which runs faster where the flow converges on a gate, at most 2 C h.
+// In 1D the front is the fastest and this is C h / |v|max; in case 1 it halves the steps (at 1 mm the
+// gate pressure stays within 0.7 % of the finite-volume oracle); C = 0.5 everywhere instead let the
+// 1D front run 2-3 % ahead.
+double DarcySolver::next_time_step(double max_speed, double max_front_speed) const {
+  const double speed = std::max(max_front_speed, 0.5 * std::max(max_speed, gates_.max_velocity()));
   double dt = speed > 0.0 ? courant_ * kernel_.h() / speed : (max_time_step_ ? *max_time_step_ : 1e-3);
   if (max_time_step_) dt = std::min(dt, *max_time_step_);
   // Land on the end time instead of stepping past it.
@@ -232,7 +253,7 @@ void DarcySolver::step() {
   const ModelParameters& model = derived_.model;
   const bool any_resin = std::any_of(P.kind.begin(), P.kind.end(), [](ParticleKind k) { return k == ParticleKind::resin; });
   if (!any_resin) {  // only constant-velocity buffers before their first row enters
-    dt_ = next_time_step(0.0);
+    dt_ = next_time_step(0.0, 0.0);
     gates_.advance(P, dt_);
     time_ += dt_;
     ++steps_;
@@ -266,7 +287,7 @@ void DarcySolver::step() {
     max_speed = darcy_velocities(P, lists_, pair_kernels_, mobility_, model.porosity, rho_g, gradient_x_, gradient_y_);
   }
   first_solve_ = false;
-  dt_ = next_time_step(max_speed);
+  dt_ = next_time_step(max_speed, front_speed());
 
   if (shifting_ > 0.0)
     shift_darcy_particles(P, lists_, pair_kernels_, shifting_, kernel_.h(), dt_,

@@ -51,7 +51,8 @@ class DarcySolver final : public FillSolver {
   void solve_pressure();       // with the ghosts in place and the lists built
   void assign_roles();
   void correct_density();
-  double next_time_step(double max_speed) const;
+  double next_time_step(double max_speed, double max_front_speed) const;
+  double front_speed() const;
   void move_particles(double dt);
   void handle_inflow_outflow();
   void keep_resin_in_front_of_gates();
