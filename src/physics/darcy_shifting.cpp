@@ -1,5 +1,7 @@
 #include "physics/darcy_shifting.hpp"
 
+#include "physics/particle_shifting.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,24 +35,10 @@ double shift_darcy_particles(Particles& P, const NeighbourLists& lists, const Pa
       gx -= along * ux;
       gy -= along * uy;
     }
-    const double scale = -coefficient * h * speed * dt;
-    shift_x[i] = scale * gx;
-    shift_y[i] = scale * gy;
+    shift_x[i] = gx;  // grad C (across the flow at the front)
+    shift_y[i] = gy;
   }
-  double largest = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != ParticleKind::resin) continue;
-    double dx = shift_x[i], dy = shift_y[i];
-    const double len = std::hypot(dx, dy);
-    if (len > max_shift) {
-      dx *= max_shift / len;
-      dy *= max_shift / len;
-    }
-    largest = std::max(largest, std::min(len, max_shift));
-    P.x[i] += dx;
-    P.y[i] += dy;
-  }
-  return largest;
+  return move_by_shift(P, shift_x, shift_y, coefficient, h, dt, max_shift);
 }
 
 }  // namespace lcmsph

@@ -35,15 +35,15 @@ void compute_shifting_gradient(const Particles& P, const NeighbourLists& lists, 
   }
 }
 
-double apply_particle_shifting(Particles& P, const FlowFields& F, double coefficient, double h, double dt,
-                               double max_shift) {
+double move_by_shift(Particles& P, const std::vector<double>& grad_x, const std::vector<double>& grad_y,
+                     double coefficient, double h, double dt, double max_shift) {
   const std::size_t n = P.size();
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double scale = -coefficient * h * std::hypot(P.vx[i], P.vy[i]) * dt;
-    double dx = scale * F.shift_x[i], dy = scale * F.shift_y[i];
+    double dx = scale * grad_x[i], dy = scale * grad_y[i];
     const double len = std::hypot(dx, dy);
     if (len > max_shift) {
       dx *= max_shift / len;
@@ -54,6 +54,11 @@ double apply_particle_shifting(Particles& P, const FlowFields& F, double coeffic
     P.y[i] += dy;
   }
   return largest;
+}
+
+double apply_particle_shifting(Particles& P, const FlowFields& F, double coefficient, double h, double dt,
+                               double max_shift) {
+  return move_by_shift(P, F.shift_x, F.shift_y, coefficient, h, dt, max_shift);
 }
 
 }  // namespace lcmsph

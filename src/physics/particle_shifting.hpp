@@ -17,6 +17,11 @@ namespace lcmsph {
 void compute_shifting_gradient(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                                const AirLattice& air, const Kernel& kernel, FlowFields& fields);
 
+// Moves each resin particle by -A h |v_i| dt grad C_i (grad C in grad_x, grad_y); `max_shift` caps one
+// step's move. Returns the largest move made. Shared by both solvers' shiftings.
+double move_by_shift(Particles& particles, const std::vector<double>& grad_x, const std::vector<double>& grad_y,
+                     double coefficient, double h, double dt, double max_shift);
+
 // Moves the resin by the shift; `max_shift` caps one step's move (a safety bound, not a tuning knob).
 // Returns the largest move made.
 double apply_particle_shifting(Particles& particles, const FlowFields& fields, double coefficient, double h,
