@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <fmt/format.h>
 
 #include "boundary/darcy_ghosts.hpp"
@@ -122,10 +123,14 @@ void DarcySolver::solve_pressure() {
   Particles& P = particles_;
   const ModelParameters& model = derived_.model;
   const Vec2 rho_g = model.rest_density * model.gravity;
-  SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
-  set_surface_ghost_pressures(P, lists_, mold_, surface);
-  assign_roles();
-  assemble_pressure_system(P, lists_, conductance_, roles_, rho_g, matrix_, rhs_);
+  {
+    ScopedPhase timer(phase_times_, "assembly");
+    SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
+    set_surface_ghost_pressures(P, lists_, mold_, surface);
+    assign_roles();
+    assemble_pressure_system(P, lists_, conductance_, roles_, rho_g, matrix_, rhs_);
+  }
+  ScopedPhase timer(phase_times_, "pressure_solve");
 
   // Warm start from the last pressures (particles keep theirs; columns keep theirs).
   solution_.resize(static_cast<Eigen::Index>(roles_.unknowns));
@@ -167,6 +172,7 @@ void DarcySolver::solve_pressure() {
 // stays that of the divergence-free flow (a density source in the pressure equation instead would turn
 // a mean density error delta into a gate-pressure error of order delta L / (U dt)).
 void DarcySolver::correct_density() {
+  ScopedPhase timer(phase_times_, "density_correction");
   Particles& P = particles_;
   const std::size_t n = P.size();
   Eigen::VectorXd excess = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(roles_.unknowns));
@@ -196,7 +202,7 @@ void DarcySolver::correct_density() {
   // A geometric correction of per-mille errors: a loose tolerance, and the pressure solve's
   // preconditioner (same matrix).
   const LinearSolveReport report = linear_->solve_again(excess, density_potential_, kDensityTolerance);
-  iterations_ += report.iterations;
+  density_iterations_ += report.iterations;
   std::vector<double>& phi = scratch_field_;
   phi.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
@@ -260,10 +266,14 @@ void DarcySolver::step() {
     handle_inflow_outflow();
     return;
   }
-  air_.update(P, true);  // the cavity at a gate is the buffer's, never air
-  append_surface_ghosts(P, air_, mold_, kernel_.support(), model.rest_density, stamp_);
+  {
+    ScopedPhase timer(phase_times_, "ghosts");
+    air_.update(P, true);  // the cavity at a gate is the buffer's, never air
+    append_surface_ghosts(P, air_, mold_, kernel_.support(), model.rest_density, stamp_);
+  }
 
   const std::size_t n = P.size();
+  std::optional<ScopedPhase> timer(std::in_place, phase_times_, "neighbours");
   NeighbourSearchOptions options;
   options.radius = kernel_.support();
   options.group.resize(n);
@@ -274,19 +284,23 @@ void DarcySolver::step() {
   }
   lists_ = find_neighbours(P.x, P.y, options);
   compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
+  timer.emplace(phase_times_, "conductances");
   mobility_.assign(n, model.permeability / model.viscosity);
   laplacian_volumes(P, lists_, pair_kernels_, kernel_.value(0.0), lattice_density_, volume_);
   pair_conductances(P, lists_, pair_kernels_, mobility_, volume_, kappa_, conductance_);
   gates_.cut_pairs_outside_gates(P, lists_, conductance_);
+  timer.reset();
 
   const Vec2 rho_g = model.rest_density * model.gravity;
   double max_speed = 0.0;
   const int iterations = first_solve_ ? kFirstSolveIterations : 1;
   for (int it = 0; it < iterations; ++it) {
     solve_pressure();
+    ScopedPhase velocity_timer(phase_times_, "velocity");
     max_speed = darcy_velocities(P, lists_, pair_kernels_, mobility_, model.porosity, rho_g, gradient_x_, gradient_y_);
   }
   first_solve_ = false;
+  timer.emplace(phase_times_, "move");
   dt_ = next_time_step(max_speed, front_speed());
 
   if (shifting_ > 0.0)
@@ -294,7 +308,9 @@ void DarcySolver::step() {
                           model.rest_density * model.spacing * model.spacing, 0.1 * model.spacing, gradient_x_,
                           gradient_y_);
   move_particles(dt_);
+  timer.reset();
   correct_density();  // on the kernels of the start of the step (the move is a Courant fraction of h)
+  timer.emplace(phase_times_, "inflow_outflow");
   keep_resin_in_front_of_gates();
   remove_surface_ghosts(P);
   time_ += dt_;
@@ -404,7 +420,9 @@ nlohmann::json DarcySolver::summary_json() const {
           {"linear_solver", linear_->name()},
           {"pressure_solves", solves_},
           {"mean_linear_iterations", solves_ > 0 ? static_cast<double>(iterations_) / solves_ : 0.0},
-          {"courant", courant_}};
+          {"mean_density_correction_iterations", steps_ > 0 ? static_cast<double>(density_iterations_) / steps_ : 0.0},
+          {"courant", courant_},
+          {"phase_wall_s", phase_times_.to_json()}};
 }
 
 void DarcySolver::restore(const Particles& state, double time, long long steps) {

@@ -19,6 +19,7 @@
 #include "physics/darcy_pressure_system.hpp"
 #include "solvers/fill_solver.hpp"
 #include "solvers/linear_solver.hpp"
+#include "solvers/phase_timer.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
@@ -78,6 +79,7 @@ class DarcySolver final : public FillSolver {
   std::vector<std::int64_t> order_key_;
   std::vector<double> gate_slope_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m
   OutflowTotals outflow_;
+  PhaseTimes phase_times_;
   double kappa_ = 1.0;
   double lattice_density_ = 1.0;  // sum over the lattice of dx^2 W: sigma of resin at rest
 
@@ -85,7 +87,7 @@ class DarcySolver final : public FillSolver {
   double courant_ = 0.25, shifting_ = 0.0, end_time_ = 0.0;
   std::optional<double> max_time_step_;
   double dt_ = 0.0, time_ = 0.0;
-  long long steps_ = 0, solves_ = 0, iterations_ = 0;
+  long long steps_ = 0, solves_ = 0, iterations_ = 0, density_iterations_ = 0;
   bool first_solve_ = true;
   std::string failure_;
   double injected_volume_ = 0.0;
