@@ -131,20 +131,21 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::inlet) continue;
     const auto k = static_cast<std::size_t>(P.tag[i]);
-    const GateColumn& c = columns_[k];
+    GateColumn& c = columns_[k];
     const Vec2 x{P.x[i], P.y[i]};
     if (depth(k, x) >= 0.0) continue;
     const double area = c.width * dx_;  // the resin it becomes carries the column's cell
     // A column feeds a straight chain of particles; where the flow diverges (round a port, away from a
     // short gate) the chains spread apart and bunch along themselves, and a symmetric SPH operator has
     // no lateral force on a straight chain. A reproducible sideways offset of up to a fifth of a
-    // spacing (a hash of the column and its count) breaks the symmetry, so the shifting can fill the gaps.
-    const std::uint32_t hash = (static_cast<std::uint32_t>(k) * 2654435761u) ^ (static_cast<std::uint32_t>(converted_total_) * 2246822519u);
+    // spacing (a hash of the column and its own count, so independent of the particles' storage order)
+    // breaks the symmetry, so the shifting can fill the gaps.
+    const std::uint32_t hash = (static_cast<std::uint32_t>(k) * 2654435761u) ^ (c.converted * 2246822519u);
     const double jitter = 0.2 * dx_ * ((hash % 1001u) / 500.0 - 1.0);
     const Vec2 tangent{-c.normal.y, c.normal.x};
     P.x[i] += jitter * tangent.x;
     P.y[i] += jitter * tangent.y;
-    ++converted_total_;
+    ++c.converted;
     P.kind[i] = ParticleKind::resin;
     P.m[i] = rest_density * area;
     P.tag[i] = static_cast<std::int32_t>(c.gate);

@@ -32,6 +32,7 @@ struct GateColumn {
   double velocity = 0.0;    // interstitial velocity of its buffer, m/s
   double flux = 0.0;        // resin volume per unit depth and time into the mold (last solve), m^2/s
   double pressure = 0.0;    // at the gate line, Pa relative to ambient (last solve, or imposed)
+  std::uint32_t converted = 0;  // particles it has turned into resin: seeds their sideways offsets
 };
 
 struct DarcyConversion {
@@ -88,7 +89,6 @@ class DarcyGates {
   std::vector<GateColumn> columns_;
   std::vector<int> layers_;  // per gate (a small hole holds fewer rings)
   double dx_;
-  std::uint64_t converted_total_ = 0;  // seeds the sideways offset of new resin
 };
 
 }  // namespace lcmsph

@@ -74,54 +74,106 @@ void pair_conductances(const Particles& P, const NeighbourLists& lists, const Pa
   }
 }
 
+// Row by row, straight into CSR: unknown u's row sums the pairs of every particle tied to u (one
+// particle, or a constant-velocity column's buffer), each seen from that particle's own list. A pair
+// of two listed particles is thus seen from both ends, with the same g (pair_conductances and the gate
+// cut are symmetric), which keeps the matrix symmetric; a listless end (a ghost) is a known value.
+// Rows are independent, so they are built in parallel.
 void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,
                               const PressureRoles& roles, Vec2 rho_g, PressureMatrix& A, Eigen::VectorXd& b) {
   const std::size_t n = P.size();
-  const auto m = static_cast<Eigen::Index>(roles.unknowns);
-  b = Eigen::VectorXd::Zero(m);
-  for (std::size_t u = 0; u < roles.source.size(); ++u) b[static_cast<Eigen::Index>(u)] += roles.source[u];
-  std::vector<Eigen::Triplet<double, int>> triplets;
-  triplets.reserve(lists.indices.size() + roles.unknowns);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int ui = roles.unknown[i];
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      if (g[k] == 0.0) continue;
-      const std::uint32_t j = lists.indices[k];
-      const int uj = roles.unknown[j];
-      // Each pair once: from the lower index when both have lists of each other, else from the one
-      // that has a list (ghosts and buffers have none).
-      const bool j_lists_i = lists.count(j) > 0;
-      if (j_lists_i && j < i) continue;
-      if (ui < 0 && uj < 0) continue;
-      if (ui == uj) continue;  // two buffer particles of one column
-      const double gij = g[k];
-      // Energy 1/2 g (p_i - p_j - gamma)^2 with p = x_u + offset.
-      const double c = roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
-      if (ui >= 0) {
-        triplets.emplace_back(ui, ui, gij);
-        b[ui] -= gij * c;
+  const std::size_t m = roles.unknowns;
+  // Particles of each unknown (CSR by a counting sort).
+  std::vector<std::uint32_t> tied_start(m + 1, 0), tied(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (roles.unknown[i] >= 0) ++tied_start[static_cast<std::size_t>(roles.unknown[i]) + 1];
+  for (std::size_t u = 0; u < m; ++u) tied_start[u + 1] += tied_start[u];
+  std::size_t tied_count = tied_start[m];
+  {
+    std::vector<std::uint32_t> fill(tied_start.begin(), tied_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (roles.unknown[i] >= 0) tied[fill[static_cast<std::size_t>(roles.unknown[i])]++] = static_cast<std::uint32_t>(i);
+  }
+  tied.resize(tied_count);
+  // Room per row: its particles' list lengths plus the diagonal.
+  std::vector<std::size_t> room(m + 1, 0);
+  for (std::size_t u = 0; u < m; ++u) {
+    std::size_t r = 1;
+    for (std::uint32_t t = tied_start[u]; t < tied_start[u + 1]; ++t) r += lists.count(tied[t]);
+    room[u + 1] = room[u] + r;
+  }
+  std::vector<int> columns(room[m]);
+  std::vector<double> values(room[m]);
+  std::vector<int> used(m, 0);
+  b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
+#pragma omp parallel
+  {
+    std::vector<int> slot(m, -1);  // where column uj sits in the row being built
+#pragma omp for schedule(static, 256)
+    for (std::size_t u = 0; u < m; ++u) {
+      int* col = columns.data() + room[u];
+      double* val = values.data() + room[u];
+      int count = 1;  // the diagonal first
+      col[0] = static_cast<int>(u);
+      val[0] = 0.0;
+      double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
+      for (std::uint32_t t = tied_start[u]; t < tied_start[u + 1]; ++t) {
+        const std::uint32_t i = tied[t];
+        for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+          if (g[k] == 0.0) continue;
+          const std::uint32_t j = lists.indices[k];
+          const int uj = roles.unknown[j];
+          if (uj == static_cast<int>(u)) continue;  // two buffer particles of one column
+          const double gij = g[k];
+          // Energy 1/2 g (p_i - p_j - gamma)^2 with p = x_u + offset.
+          const double c = roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
+          val[0] += gij;
+          rhs -= gij * c;
+          if (uj < 0) continue;
+          int& at = slot[static_cast<std::size_t>(uj)];
+          if (at < 0) {
+            at = count++;
+            col[at] = uj;
+            val[at] = 0.0;
+          }
+          val[at] -= gij;
+        }
       }
-      if (uj >= 0) {
-        triplets.emplace_back(uj, uj, gij);
-        b[uj] += gij * c;
+      for (int e = 1; e < count; ++e) slot[static_cast<std::size_t>(col[e])] = -1;
+      // An unknown with no pair (a column whose buffer touches nothing yet) keeps x = 0 by an identity
+      // row, so that the matrix stays definite.
+      if (count == 1 && val[0] == 0.0) {
+        val[0] = 1.0;
+        rhs = 0.0;
       }
-      if (ui >= 0 && uj >= 0) {
-        triplets.emplace_back(ui, uj, -gij);
-        triplets.emplace_back(uj, ui, -gij);
+      b[static_cast<Eigen::Index>(u)] = rhs;
+      // Sorted column indices (CSR as Eigen keeps it): insertion sort of a short row.
+      for (int e = 1; e < count; ++e) {
+        const int c = col[e];
+        const double v = val[e];
+        int f = e - 1;
+        for (; f >= 0 && col[f] > c; --f) {
+          col[f + 1] = col[f];
+          val[f + 1] = val[f];
+        }
+        col[f + 1] = c;
+        val[f + 1] = v;
       }
+      used[u] = count;
     }
   }
-  // An unknown with no pair (a column whose buffer touches nothing yet) keeps x = 0 by an identity row,
-  // so that the matrix stays definite.
-  std::vector<char> coupled(roles.unknowns, 0);
-  for (const auto& t : triplets) coupled[static_cast<std::size_t>(t.row())] = 1;
-  for (std::size_t u = 0; u < roles.unknowns; ++u) {
-    if (coupled[u]) continue;
-    triplets.emplace_back(static_cast<int>(u), static_cast<int>(u), 1.0);
-    b[static_cast<Eigen::Index>(u)] = 0.0;
+  A.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  std::size_t nonzeros = 0;
+  for (std::size_t u = 0; u < m; ++u) nonzeros += static_cast<std::size_t>(used[u]);
+  A.resizeNonZeros(static_cast<Eigen::Index>(nonzeros));
+  int* outer = A.outerIndexPtr();
+  outer[0] = 0;
+  for (std::size_t u = 0; u < m; ++u) {
+    const int at = outer[u];
+    std::copy_n(columns.data() + room[u], used[u], A.innerIndexPtr() + at);
+    std::copy_n(values.data() + room[u], used[u], A.valuePtr() + at);
+    outer[u + 1] = at + used[u];
   }
-  A.resize(m, m);
-  A.setFromTriplets(triplets.begin(), triplets.end());
 }
 
 std::vector<double> flux_from_kind(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,

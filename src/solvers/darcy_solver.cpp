@@ -54,19 +54,8 @@ void DarcySolver::assign_roles() {
   roles_.unknown.assign(n, -1);
   roles_.offset.assign(n, 0.0);
   std::size_t u = 0;
-  // Unknowns numbered row by row of the lattice, not in storage order (walls first, new resin last):
-  // a banded matrix, which the incomplete Cholesky factor approximates far better and the
-  // matrix-vector products read in order.
-  const double inv_dx = 1.0 / derived_.model.spacing;
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
-  std::vector<std::int64_t>& key = order_key_;
-  key.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    key[i] = static_cast<std::int64_t>(std::floor(P.y[i] * inv_dx)) * (std::int64_t{1} << 32) +
-             static_cast<std::int64_t>(std::floor(P.x[i] * inv_dx));
-  std::sort(order_.begin(), order_.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
-  for (const std::uint32_t i : order_) {
+  // Unknowns in storage order, which sort_by_lattice_row made the lattice's row order.
+  for (std::size_t i = 0; i < n; ++i) {
     const bool takes_part = P.kind[i] == ParticleKind::resin || (P.kind[i] == ParticleKind::wall && lists_.count(i) > 0) ||
                             (P.kind[i] == ParticleKind::air && P.tag[i] == kFillerTag);
     if (takes_part) roles_.unknown[i] = static_cast<int>(u++);
@@ -117,6 +106,26 @@ void DarcySolver::assign_roles() {
       roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
     }
   }
+}
+
+// Particles stored row by row of the lattice (walls, buffers, resin and ghosts mixed), re-sorted every
+// step as they move and enter: the unknowns, numbered in storage order, then give a banded matrix,
+// which the incomplete Cholesky factor approximates far better (41 -> 35 mean CG iterations in case 1
+// against walls-first, new-resin-last numbering); every pair loop reads its neighbours nearly in
+// order, and the neighbour lists, sorted by index, come out sorted by unknown for the CSR assembly.
+void DarcySolver::sort_by_lattice_row() {
+  Particles& P = particles_;
+  const std::size_t n = P.size();
+  const double inv_dx = 1.0 / derived_.model.spacing;
+  std::vector<std::int64_t>& key = order_key_;
+  key.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    key[i] = static_cast<std::int64_t>(std::floor(P.y[i] * inv_dx)) * (std::int64_t{1} << 32) +
+             static_cast<std::int64_t>(std::floor(P.x[i] * inv_dx));
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);
+  std::sort(order_.begin(), order_.end(), [&key](std::uint32_t a, std::uint32_t b) { return key[a] < key[b] || (key[a] == key[b] && a < b); });
+  P.permute(order_);
 }
 
 void DarcySolver::solve_pressure() {
@@ -270,6 +279,7 @@ void DarcySolver::step() {
     ScopedPhase timer(phase_times_, "ghosts");
     air_.update(P, true);  // the cavity at a gate is the buffer's, never air
     append_surface_ghosts(P, air_, mold_, kernel_.support(), model.rest_density, stamp_);
+    sort_by_lattice_row();  // ghosts too: the fillers are unknowns (all ghosts go again at the step's end)
   }
 
   const std::size_t n = P.size();

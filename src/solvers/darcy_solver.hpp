@@ -51,6 +51,7 @@ class DarcySolver final : public FillSolver {
  private:
   void solve_pressure();       // with the ghosts in place and the lists built
   void assign_roles();
+  void sort_by_lattice_row();
   void correct_density();
   double next_time_step(double max_speed, double max_front_speed) const;
   double front_speed() const;
@@ -64,7 +65,7 @@ class DarcySolver final : public FillSolver {
   Kernel kernel_;
   DarcyGates gates_;
   AirLattice air_;
-  Particles particles_;        // walls first (never moved or removed), then gate buffers and resin
+  Particles particles_;        // walls, gate buffers and resin, sorted by lattice row every step
   NeighbourLists lists_;
   PairKernels pair_kernels_;
   std::vector<double> mobility_, conductance_, volume_;
@@ -75,7 +76,7 @@ class DarcySolver final : public FillSolver {
   std::unique_ptr<PressureLinearSolver> linear_;
   LinearSolveReport last_solve_;
   std::vector<std::uint8_t> stamp_;
-  std::vector<std::uint32_t> order_;  // particles in lattice row order, for numbering the unknowns
+  std::vector<std::uint32_t> order_;  // scratch of sort_by_lattice_row
   std::vector<std::int64_t> order_key_;
   std::vector<double> gate_slope_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m
   OutflowTotals outflow_;

@@ -41,6 +41,17 @@ struct Particles {
     tag.push_back(t);
   }
 
+  // Reorders the particles: the new i-th is the old order[i] (order: a permutation of 0..size()-1).
+  void permute(const std::vector<std::uint32_t>& order) {
+    auto apply = [&order](auto& v) {
+      auto old = v;
+      for (std::size_t i = 0; i < order.size(); ++i) v[i] = old[order[i]];
+    };
+    for (auto* v : {&x, &y, &vx, &vy, &rho, &p, &m}) apply(*v);
+    apply(kind);
+    apply(tag);
+  }
+
   // Removes the particles whose flag is set, keeping the order of the others.
   template <class Pred>
   std::size_t remove_if(Pred remove) {
