@@ -96,18 +96,21 @@ HYPRE_IJVector make_vector(int n, const int* indices, const double* values) {
 }
 
 // BoomerAMG as a preconditioner for 2D Poisson-like SPD matrices: HMIS coarsening with ext+i
-// interpolation (truncated to 4 entries per row) keeps the coarse operators sparse; threshold 0.25 is
-// the usual one for 2D; the hybrid symmetric Gauss-Seidel smoother keeps the V-cycle symmetric, as PCG
-// needs. No aggressive coarsening: on SPH-like matrices (~27 nonzeros per row) it halves the setup but
-// more than doubles the iterations, no faster overall (measured at 60k and 125k unknowns).
+// interpolation (truncated to 4 entries per row) keeps the coarse operators sparse; the hybrid
+// symmetric Gauss-Seidel smoother keeps the V-cycle symmetric, as PCG needs. One level of aggressive
+// coarsening with a strength threshold of 0.5: on the SPH Laplacian (~27 nonzeros per row) it cuts
+// the setup, which a solve per step pays every time, to a third (measured), for twice the
+// iterations (4 -> 8.5 pressure, 3 -> 6.5 density correction) at 3/4 of their cost: the panel's first
+// 16 s (514 steps, up to 48k particles) 74.0 -> 62.2 s, its solves 58.1 -> 44.6 s. Aggressive
+// coarsening on two levels, or threshold 0.5 alone, gain less.
 HYPRE_Solver make_amg_preconditioner() {
   HYPRE_Solver amg = nullptr;
   HYPRE_BoomerAMGCreate(&amg);
   HYPRE_BoomerAMGSetCoarsenType(amg, 10);  // HMIS
   HYPRE_BoomerAMGSetInterpType(amg, 6);    // extended+i
   HYPRE_BoomerAMGSetPMaxElmts(amg, 4);
-  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
-  HYPRE_BoomerAMGSetAggNumLevels(amg, 0);
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.5);
+  HYPRE_BoomerAMGSetAggNumLevels(amg, 1);
   HYPRE_BoomerAMGSetRelaxType(amg, 6);     // hybrid symmetric Gauss-Seidel
   HYPRE_BoomerAMGSetNumSweeps(amg, 1);
   HYPRE_BoomerAMGSetMaxIter(amg, 1);       // one V-cycle per PCG iteration
