@@ -128,7 +128,7 @@ void DarcySolver::sort_by_lattice_row() {
   P.permute(order_);
 }
 
-void DarcySolver::solve_pressure() {
+void DarcySolver::solve_pressure(bool with_density_correction) {
   Particles& P = particles_;
   const ModelParameters& model = derived_.model;
   const Vec2 rho_g = model.rest_density * model.gravity;
@@ -150,7 +150,17 @@ void DarcySolver::solve_pressure() {
     if (P.kind[i] == ParticleKind::inlet && roles_.unknown[i] >= 0)
       solution_[roles_.unknown[i]] = columns[static_cast<std::size_t>(P.tag[i])].pressure;
 
-  last_solve_ = linear_->solve(matrix_, rhs_, solution_);
+  if (with_density_correction) {
+    compute_density_excess();
+    // A geometric correction of per-mille errors: a loose tolerance, and the pressure solve's
+    // preconditioner (same matrix).
+    density_potential_.setZero(static_cast<Eigen::Index>(roles_.unknowns));
+    const auto [pressure, density] = linear_->solve_two(matrix_, rhs_, solution_, density_excess_, density_potential_, kDensityTolerance);
+    last_solve_ = pressure;
+    density_iterations_ += density.iterations;
+  } else {
+    last_solve_ = linear_->solve(matrix_, rhs_, solution_);
+  }
   ++solves_;
   iterations_ += last_solve_.iterations;
   if (!last_solve_.converged)
@@ -180,11 +190,13 @@ void DarcySolver::solve_pressure() {
 // walls or constant-velocity gates. It is a geometric correction: it does not enter the pressure, which
 // stays that of the divergence-free flow (a density source in the pressure equation instead would turn
 // a mean density error delta into a gate-pressure error of order delta L / (U dt)).
-void DarcySolver::correct_density() {
-  ScopedPhase timer(phase_times_, "density_correction");
-  Particles& P = particles_;
+// The right-hand side of the density correction (see correct_density), from the kernels of the start
+// of the step, so that its solve can run beside the pressure's.
+void DarcySolver::compute_density_excess() {
+  const Particles& P = particles_;
   const std::size_t n = P.size();
-  Eigen::VectorXd excess = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(roles_.unknowns));
+  Eigen::VectorXd& excess = density_excess_;
+  excess = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(roles_.unknowns));
   const double self = kernel_.value(0.0);
   const double full_ghost_mass = derived_.model.rest_density * derived_.model.spacing * derived_.model.spacing;
   for (std::size_t i = 0; i < n; ++i) {
@@ -206,12 +218,13 @@ void DarcySolver::correct_density() {
     // (where it has thinned) do not exempt a particle: that thinning is what the correction undoes.
     if (!at_surface) excess[roles_.unknown[i]] = vi * (sigma / lattice_density_ - 1.0);
   }
-  if (excess.norm() == 0.0) return;
-  density_potential_.setZero(static_cast<Eigen::Index>(roles_.unknowns));
-  // A geometric correction of per-mille errors: a loose tolerance, and the pressure solve's
-  // preconditioner (same matrix).
-  const LinearSolveReport report = linear_->solve_again(excess, density_potential_, kDensityTolerance);
-  density_iterations_ += report.iterations;
+}
+
+void DarcySolver::correct_density() {
+  ScopedPhase timer(phase_times_, "density_correction");
+  Particles& P = particles_;
+  const std::size_t n = P.size();
+  if (density_excess_.size() == 0 || density_excess_.norm() == 0.0) return;
   std::vector<double>& phi = scratch_field_;
   phi.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
@@ -305,7 +318,7 @@ void DarcySolver::step() {
   double max_speed = 0.0;
   const int iterations = first_solve_ ? kFirstSolveIterations : 1;
   for (int it = 0; it < iterations; ++it) {
-    solve_pressure();
+    solve_pressure(it == iterations - 1);
     ScopedPhase velocity_timer(phase_times_, "velocity");
     max_speed = darcy_velocities(P, lists_, pair_kernels_, mobility_, model.porosity, rho_g, gradient_x_, gradient_y_);
   }

@@ -49,7 +49,10 @@ class DarcySolver final : public FillSolver {
   const LinearSolveReport& last_solve() const { return last_solve_; }
 
  private:
-  void solve_pressure();       // with the ghosts in place and the lists built
+  // With the ghosts in place and the lists built; with_density_correction: the density correction's
+  // potential too (same matrix), for correct_density after the move.
+  void solve_pressure(bool with_density_correction);
+  void compute_density_excess();
   void assign_roles();
   void sort_by_lattice_row();
   void correct_density();
@@ -71,7 +74,7 @@ class DarcySolver final : public FillSolver {
   std::vector<double> mobility_, conductance_, volume_;
   PressureRoles roles_;
   PressureMatrix matrix_;
-  Eigen::VectorXd rhs_, solution_, density_potential_;
+  Eigen::VectorXd rhs_, solution_, density_excess_, density_potential_;
   std::vector<double> gradient_x_, gradient_y_, scratch_field_;
   std::unique_ptr<PressureLinearSolver> linear_;
   LinearSolveReport last_solve_;

@@ -7,6 +7,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <cmath>
+#include <omp.h>
 #include <stdexcept>
 
 namespace lcmsph {
@@ -50,6 +51,35 @@ class EigenCgSolver final : public PressureLinearSolver {
     return iterate(b, x, tolerance_, report);
   }
 
+  std::pair<LinearSolveReport, LinearSolveReport> solve_two(const SparseMatrixRM& A, const Eigen::VectorXd& b,
+                                                            Eigen::VectorXd& x, const Eigen::VectorXd& b2,
+                                                            Eigen::VectorXd& x2, double tolerance2) override {
+    if (omp_get_max_threads() < 2 || omp_in_parallel()) return PressureLinearSolver::solve_two(A, b, x, b2, x2, tolerance2);
+    if (A.rows() != A.cols() || b.size() != A.rows() || b2.size() != A.rows())
+      throw std::invalid_argument("linear solve: A must be square and b the size of A");
+    LinearSolveReport first, second;
+    first.method = second.method = name();
+    if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
+    if (x2.size() != A.rows()) x2 = Eigen::VectorXd::Zero(A.rows());
+    cg_.compute(A);
+    matrix_ = &A;
+    // The factor is only read by both (IncompleteCholesky::solve is const); each CG has its own state.
+#pragma omp parallel sections num_threads(2)
+    {
+#pragma omp section
+      {
+        if (b.norm() == 0.0) finish_zero(x, first);
+        else iterate(b, x, tolerance_, first);
+      }
+#pragma omp section
+      {
+        if (b2.norm() == 0.0) finish_zero(x2, second);
+        else iterate_beside(b2, x2, tolerance2, second);
+      }
+    }
+    return {first, second};
+  }
+
   LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
     if (matrix_ == nullptr || b.size() != matrix_->rows())
       throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
@@ -65,6 +95,30 @@ class EigenCgSolver final : public PressureLinearSolver {
   }
 
  private:
+  static void finish_zero(Eigen::VectorXd& x, LinearSolveReport& report) {  // an SPD system with b = 0
+    x.setZero();
+    report.converged = true;
+  }
+
+  // As iterate, through Eigen's CG routine itself (its solver object is busy with the other system),
+  // on the same matrix and factor.
+  LinearSolveReport iterate_beside(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
+                                   LinearSolveReport& report) const {
+    const SparseMatrixRM& A = *matrix_;
+    const double b_norm = b.norm();
+    const int max_iterations = max_cg_iterations(A.rows());
+    for (int attempt = 0; attempt < 3 && report.iterations < max_iterations; ++attempt) {
+      Eigen::Index iterations = max_iterations - report.iterations;
+      double error = tolerance;
+      Eigen::internal::conjugate_gradient(A.selfadjointView<Eigen::Lower>(), b, x, cg_.preconditioner(), iterations, error);
+      report.iterations += static_cast<int>(iterations);
+      report.relative_residual = (b - A * x).norm() / b_norm;
+      if (report.relative_residual <= tolerance || !std::isfinite(report.relative_residual)) break;
+    }
+    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance;
+    return report;
+  }
+
   LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, LinearSolveReport& report) {
     const SparseMatrixRM& A = *matrix_;
     const double b_norm = b.norm();

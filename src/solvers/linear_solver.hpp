@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "case/case.hpp"
 
@@ -30,6 +31,15 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
   // Another right-hand side for the matrix of the last solve(), which must still be alive and
   // unchanged: reuses its preconditioner (the incomplete factor, the AMG hierarchy), to `tolerance`.
   virtual LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) = 0;
+  // solve(A, b, x), and for the same A what solve_again(b2, x2, tolerance2) would give, the two at once
+  // where the solver can (the incomplete Cholesky CG runs them on two threads): the Darcy step's
+  // pressure and density-correction systems share their matrix.
+  virtual std::pair<LinearSolveReport, LinearSolveReport> solve_two(const SparseMatrixRM& A, const Eigen::VectorXd& b,
+                                                                    Eigen::VectorXd& x, const Eigen::VectorXd& b2,
+                                                                    Eigen::VectorXd& x2, double tolerance2) {
+    LinearSolveReport first = solve(A, b, x);
+    return {first, solve_again(b2, x2, tolerance2)};
+  }
   virtual std::string name() const = 0;
 };
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <omp.h>
+
 #include "solvers/linear_solver.hpp"
 
 namespace lcmsph {
@@ -82,6 +84,42 @@ TEST(LinearSolver, WarmStartFromTheSolutionTakesAtMostOneIteration) {
     EXPECT_LE(r.iterations, 1);
     EXPECT_LT(max_error(x, p.u), 1e-9);
   }
+}
+
+// Two systems on one matrix at once (the Darcy step's pressure and density correction): each to its own
+// tolerance, the same as one solve and a solve_again in turn, on one thread or two.
+TEST(LinearSolver, SolveTwoMatchesSolveThenSolveAgain) {
+  const PoissonProblem p = poisson_9point(50);
+  const Eigen::VectorXd u2 = Eigen::VectorXd::LinSpaced(p.b.size(), -1.0, 2.0);
+  const Eigen::VectorXd b2 = p.A * u2;
+  const int default_threads = omp_get_max_threads();
+  for (LinearSolverKind kind : available_kinds()) {
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      auto solver = make_linear_solver(kind, 1e-10, p.b.size());
+      Eigen::VectorXd x, x2;
+      const auto [first, second] = solver->solve_two(p.A, p.b, x, b2, x2, 1e-4);
+      SCOPED_TRACE(first.method + ", threads " + std::to_string(threads));
+      EXPECT_TRUE(first.converged);
+      EXPECT_TRUE(second.converged);
+      EXPECT_LE(first.relative_residual, 1e-10);
+      EXPECT_LE(second.relative_residual, 1e-4);
+      EXPECT_NEAR(second.relative_residual, (b2 - p.A * x2).norm() / b2.norm(), 1e-14);
+      EXPECT_LT(max_error(x, p.u), 1e-6);
+      auto sequential = make_linear_solver(kind, 1e-10, p.b.size());
+      Eigen::VectorXd y, y2;
+      sequential->solve(p.A, p.b, y);
+      const LinearSolveReport again = sequential->solve_again(b2, y2, 1e-4);
+      EXPECT_EQ(second.iterations, again.iterations);
+      EXPECT_LT((x2 - y2).lpNorm<Eigen::Infinity>(), 1e-12 * (1.0 + y2.lpNorm<Eigen::Infinity>()));
+      // A zero second right-hand side gives zero, at once.
+      Eigen::VectorXd z, z2 = Eigen::VectorXd::Ones(p.b.size());
+      const auto zero = solver->solve_two(p.A, p.b, z, Eigen::VectorXd::Zero(p.b.size()), z2, 1e-4).second;
+      EXPECT_TRUE(zero.converged);
+      EXPECT_EQ(z2.lpNorm<Eigen::Infinity>(), 0.0);
+    }
+  }
+  omp_set_num_threads(default_threads);
 }
 
 TEST(LinearSolver, SizeAndPatternMayChangeBetweenCalls) {
