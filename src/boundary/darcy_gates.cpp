@@ -154,6 +154,7 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
                 ParticleKind::inlet, static_cast<std::int32_t>(k));
     ++converted.particles;
     converted.volume += area;
+    converted.mass += P.m[i];
   }
   return converted;
 }

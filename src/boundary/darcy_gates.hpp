@@ -38,6 +38,7 @@ struct GateColumn {
 struct DarcyConversion {
   std::size_t particles = 0;
   double volume = 0.0;      // area of the particles that became resin, m^2
+  double mass = 0.0;        // their mass, kg per unit depth
 };
 
 class DarcyGates {

@@ -48,6 +48,7 @@ Conversion GateInflow::convert_and_refill(Particles& P, double rest_density) con
                 ParticleKind::inlet, P.tag[i]);
     ++converted.particles;
     converted.volume += P.m[i] / P.rho[i];
+    converted.mass += P.m[i];
   }
   return converted;
 }

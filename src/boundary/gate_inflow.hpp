@@ -30,6 +30,7 @@ struct GateBuffer {
 struct Conversion {
   std::size_t particles = 0;  // buffer particles that became resin (as many new ones were added)
   double volume = 0.0;        // their volume m/rho, which is their cell's: the injected resin
+  double mass = 0.0;          // their mass, kg per unit depth
 };
 
 class GateInflow {

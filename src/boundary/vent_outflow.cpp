@@ -33,6 +33,7 @@ std::size_t remove_vented_resin(Particles& P, const std::vector<Opening>& vents,
       gone[i] = 1;
       ++count;
       totals.vented_volume += P.m[i] / P.rho[i];
+      totals.vented_mass += P.m[i];
       break;
     }
   }
@@ -55,6 +56,7 @@ std::size_t remove_leaked_resin(Particles& P, const Mold& mold, double tolerance
     if (next_to_vent) continue;
     gone[i] = 1;
     totals.last_leak = x;
+    totals.leaked_mass += P.m[i];
     ++count;
   }
   if (count == 0) return 0;

@@ -13,7 +13,9 @@ namespace lcmsph {
 struct OutflowTotals {
   std::size_t vented_particles = 0;
   double vented_volume = 0.0;   // m^2 (per unit depth): sum of m/rho of the resin that left
+  double vented_mass = 0.0;     // kg per unit depth
   std::size_t leaked_particles = 0;  // resin found outside the cavity away from any vent: must stay 0
+  double leaked_mass = 0.0;          // kg per unit depth
   Vec2 last_leak{0.0, 0.0};          // where the last one was found, for the warning
 };
 

@@ -45,6 +45,7 @@ DarcySolver::DarcySolver(const Case& c)
   air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
   const std::size_t expected = seed_cavity_nodes(mold_, lattice).size() + particles_.size();
   linear_ = make_linear_solver(c.darcy.linear_solver, c.darcy.tolerance, expected);
+  initial_resin_mass_ = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
   handle_inflow_outflow();  // pressure gates start with a row of resin inside
 }
 
@@ -401,6 +402,7 @@ void DarcySolver::handle_inflow_outflow() {
   Particles& P = particles_;
   const DarcyConversion converted = gates_.convert_and_refill(P, derived_.model.rest_density);
   injected_volume_ += converted.volume;
+  injected_mass_ += converted.mass;
   remove_vented_resin(P, mold_.vents(), derived_.model.spacing, outflow_);
   if (steps_ % kLeakCheckEvery == 0) remove_leaked_resin(P, mold_, 0.25 * derived_.model.spacing, outflow_);
 }
@@ -424,6 +426,10 @@ FlowDiagnostics DarcySolver::diagnostics() const {
   d.gate_pressures = gates_.gate_pressures();
   d.gate_flow_rates = gates_.gate_flow_rates();
   d.injected_volume = injected_volume_;
+  d.initial_resin_mass = initial_resin_mass_;
+  d.injected_mass = injected_mass_;
+  d.vented_mass = outflow_.vented_mass;
+  d.leaked_mass = outflow_.leaked_mass;
   d.vented_volume = outflow_.vented_volume;
   d.leaked_particles = outflow_.leaked_particles;
   d.last_leak = outflow_.last_leak;

@@ -95,6 +95,7 @@ class DarcySolver final : public FillSolver {
   bool first_solve_ = true;
   std::string failure_;
   double injected_volume_ = 0.0;
+  double injected_mass_ = 0.0, initial_resin_mass_ = 0.0;  // kg per unit depth
 };
 
 }  // namespace lcmsph

@@ -14,6 +14,7 @@ FlowDiagnostics resin_diagnostics(const Particles& P, double spacing, double res
     if (P.kind[i] != ParticleKind::resin) continue;
     ++d.resin_particles;
     d.resin_volume += P.m[i] / P.rho[i];
+    d.resin_mass += P.m[i];
     d.front_xmin = std::min(d.front_xmin, P.x[i] - half);
     d.front_xmax = std::max(d.front_xmax, P.x[i] + half);
     d.front_ymin = std::min(d.front_ymin, P.y[i] - half);

@@ -28,6 +28,14 @@ struct FlowDiagnostics {
   double vented_volume = 0.0;
   std::size_t resin_particles = 0, total_particles = 0, leaked_particles = 0;
   Vec2 last_leak{0.0, 0.0};          // where the last leaked particle was found
+  // Mass balance, kg per unit depth: initial + injected = resin + vented + leaked, exactly (particles
+  // carry their mass; only the gates add resin and only the vents and the leak check remove it).
+  double initial_resin_mass = 0.0, injected_mass = 0.0, resin_mass = 0.0, vented_mass = 0.0, leaked_mass = 0.0;
+  // (initial + injected - resin - vented - leaked) / (initial + injected); 0 before any resin.
+  double mass_balance_error() const {
+    const double in = initial_resin_mass + injected_mass;
+    return in > 0.0 ? (in - resin_mass - vented_mass - leaked_mass) / in : 0.0;
+  }
 };
 
 class FillSolver {

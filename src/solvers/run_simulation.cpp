@@ -33,7 +33,8 @@ std::vector<std::string> timeseries_columns(const Case& c) {
     columns.push_back("q_" + g.name + "_m2_s");
   }
   for (const char* extra : {"injected_volume_m2", "vented_volume_m2", "resin_particles", "total_particles",
-                            "leaked_particles", "max_speed_m_s", "steps"})
+                            "leaked_particles", "max_speed_m_s", "steps", "injected_mass_kg_m", "resin_mass_kg_m",
+                            "vented_mass_kg_m", "leaked_mass_kg_m", "mass_balance_error"})
     columns.emplace_back(extra);
   return columns;
 }
@@ -47,7 +48,8 @@ std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fractio
   }
   for (double v : {d.injected_volume, d.vented_volume, static_cast<double>(d.resin_particles),
                    static_cast<double>(d.total_particles), static_cast<double>(d.leaked_particles), d.max_speed,
-                   static_cast<double>(steps)})
+                   static_cast<double>(steps), d.initial_resin_mass + d.injected_mass, d.resin_mass, d.vented_mass,
+                   d.leaked_mass, d.mass_balance_error()})
     row.push_back(v);
   return row;
 }

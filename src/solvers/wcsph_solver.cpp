@@ -42,6 +42,7 @@ WcsphSolver::WcsphSolver(const Case& c)
     particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * particle_volume_,
                          ParticleKind::wall, -1);
   inflow_->seed(particles_, model.rest_density);
+  initial_resin_mass_ = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
   if (needs_air_lattice())
     air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
 }
@@ -156,6 +157,7 @@ void WcsphSolver::handle_inflow_outflow() {
   const Conversion converted = inflow_->convert_and_refill(particles_, derived_.model.rest_density);
   if (converted.particles > 0) lists_stale_ = true;
   injected_volume_ += converted.volume;
+  injected_mass_ += converted.mass;
   if (remove_vented_resin(particles_, mold_.vents(), derived_.model.spacing, outflow_) > 0) lists_stale_ = true;
 }
 
@@ -185,6 +187,10 @@ FlowDiagnostics WcsphSolver::diagnostics() const {
   for (const GateBuffer& b : inflow_->gates())
     d.gate_flow_rates.push_back(derived_.model.porosity * b.velocity * b.opening.width);
   d.injected_volume = injected_volume_;
+  d.initial_resin_mass = initial_resin_mass_;
+  d.injected_mass = injected_mass_;
+  d.vented_mass = outflow_.vented_mass;
+  d.leaked_mass = outflow_.leaked_mass;
   d.vented_volume = outflow_.vented_volume;
   d.leaked_particles = outflow_.leaked_particles;
   d.last_leak = outflow_.last_leak;

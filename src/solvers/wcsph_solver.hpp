@@ -75,6 +75,7 @@ class WcsphSolver final : public FillSolver {
   double drift_since_rebuild_ = 0.0;  // upper bound of any particle's displacement since the lists were built
   bool lists_stale_ = true;
   double injected_volume_ = 0.0;
+  double injected_mass_ = 0.0, initial_resin_mass_ = 0.0;  // kg per unit depth
   double particle_volume_ = 0.0;  // dx^2
 };
 
