@@ -14,6 +14,21 @@ if(LCMSPH_NATIVE)
 endif()
 
 option(LCMSPH_BUILD_TESTS "Build the test suite" ON)
+option(LCMSPH_WERROR "Treat compiler warnings as errors (scripts/test.sh turns it on)" OFF)
+
+# Every target of ours builds with the same warnings (and, with LCMSPH_WERROR, fails on one).
+# GCC 12 has two false positives here, both fixed in GCC 13: -Wmaybe-uninitialized in its own AVX-512
+# intrinsics (_mm512_undefined_pd) inlined from Eigen with -march=native (GCC bug 105593), and
+# -Wrestrict in std::string's copies at -O3 (GCC bug 105329); they are off for GCC < 13 only.
+function(lcmsph_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-restrict)
+  endif()
+  if(LCMSPH_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
 option(LCMSPH_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(OpenMP REQUIRED)
@@ -29,7 +44,7 @@ file(GLOB LCMSPH_SOURCES CONFIGURE_DEPENDS
   src/boundary/*.cpp src/solvers/*.cpp src/output/*.cpp)
 add_library(lcmsph_core STATIC ${LCMSPH_SOURCES})
 target_include_directories(lcmsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(lcmsph_core PRIVATE -Wall -Wextra -Wpedantic)
+lcmsph_warnings(lcmsph_core)
 target_link_libraries(lcmsph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 fmt::fmt
   nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(lcmsph_core PUBLIC LCMSPH_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
@@ -57,7 +72,7 @@ endif()
 file(GLOB LCMSPH_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lcmsph ${LCMSPH_APP_SOURCES})
 target_link_libraries(lcmsph PRIVATE lcmsph_core CLI11::CLI11)
-target_compile_options(lcmsph PRIVATE -Wall -Wextra -Wpedantic)
+lcmsph_warnings(lcmsph)
 # The figures are drawn by tools/lcmsph_plot.py with Debian's python3-matplotlib.
 set(LCMSPH_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python interpreter with matplotlib, for lcmsph plot")
 target_compile_definitions(lcmsph PRIVATE LCMSPH_PYTHON="${LCMSPH_PYTHON}")

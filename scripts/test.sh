@@ -8,6 +8,6 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$root/scripts/install_deps.sh"
 lcmsph_install_deps
 
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DLCMSPH_WERROR=ON  # warnings are errors
 cmake --build "$root/build" -j 2
 ctest --test-dir "$root/build" --output-on-failure

@@ -6,18 +6,20 @@ file(GLOB TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS support/*.cpp)
 add_library(lcmsph_test_support STATIC ${TEST_SUPPORT_SOURCES})
 target_include_directories(lcmsph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(lcmsph_test_support PUBLIC lcmsph_core)
-target_compile_options(lcmsph_test_support PRIVATE -Wall -Wextra -Wpedantic)
+lcmsph_warnings(lcmsph_test_support)
 
 # Fast unit tests: one gtest binary, one file per unit under test.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(lcmsph_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(lcmsph_unit_tests PRIVATE lcmsph_core lcmsph_test_support GTest::gtest_main)
+lcmsph_warnings(lcmsph_unit_tests)
 gtest_discover_tests(lcmsph_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line tests: run the real `lcmsph` binary on case files (bad input, outputs).
 file(GLOB CLI_TEST_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(lcmsph_cli_tests ${CLI_TEST_SOURCES})
 target_link_libraries(lcmsph_cli_tests PRIVATE lcmsph_core GTest::gtest_main)
+lcmsph_warnings(lcmsph_cli_tests)
 target_compile_definitions(lcmsph_cli_tests PRIVATE
   LCMSPH_BINARY="$<TARGET_FILE:lcmsph>"
   LCMSPH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -29,6 +31,7 @@ gtest_discover_tests(lcmsph_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli
 file(GLOB VALIDATION_TEST_SOURCES CONFIGURE_DEPENDS validation/*.cpp)
 add_executable(lcmsph_validation_tests ${VALIDATION_TEST_SOURCES})
 target_link_libraries(lcmsph_validation_tests PRIVATE lcmsph_core lcmsph_test_support GTest::gtest_main)
+lcmsph_warnings(lcmsph_validation_tests)
 target_compile_definitions(lcmsph_validation_tests PRIVATE
   LCMSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 gtest_discover_tests(lcmsph_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 1800)

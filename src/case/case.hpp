@@ -69,7 +69,7 @@ struct Polygon {
 struct Circle {
   Vec2 centre;
   double radius = 0.0;
-  std::string name;                        // optional; a gate names the hole it runs round by it
+  std::string name = {};                   // optional; a gate names the hole it runs round by it
 };
 
 struct MoldGeometry {

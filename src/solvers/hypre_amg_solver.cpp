@@ -3,9 +3,6 @@
 // Compiled to nothing unless CMake found hypre and MPI (LCMSPH_HAVE_HYPRE).
 #ifdef LCMSPH_HAVE_HYPRE
 
-// GCC 12 reports false -Wmaybe-uninitialized in its AVX-512 intrinsics (_mm512_undefined_pd, GCC bug
-// 105593) when Eigen is built with -march=native; fixed in GCC 13.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 // hypre includes mpi.h; the MPI C++ bindings it would pull into C++ need libmpi_cxx, which we don't link.
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1

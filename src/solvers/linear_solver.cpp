@@ -1,7 +1,4 @@
 // Eigen's preconditioned CG, and the factory that picks it or hypre's AMG (hypre_amg_solver.cpp).
-// GCC 12 reports false -Wmaybe-uninitialized in its AVX-512 intrinsics (_mm512_undefined_pd, GCC bug
-// 105593) when Eigen is built with -march=native; fixed in GCC 13.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "solvers/linear_solver.hpp"
 
 #include <Eigen/IterativeLinearSolvers>

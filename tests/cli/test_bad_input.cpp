@@ -143,8 +143,8 @@ void expect_one_clear_line(const BadInput& input, const CommandResult& r) {
   ASSERT_EQ(lines.size(), 1u) << "expected exactly one line, got:\n" << r.output;
   const std::string& message = lines.front();
   EXPECT_FALSE(message.empty());
-  if (input.names_file) EXPECT_NE(message.find(path), std::string::npos) << "no file name in: " << message;
-  if (!input.key.empty()) EXPECT_NE(message.find(input.key), std::string::npos) << "no key in: " << message;
+  if (input.names_file) { EXPECT_NE(message.find(path), std::string::npos) << "no file name in: " << message; }
+  if (!input.key.empty()) { EXPECT_NE(message.find(input.key), std::string::npos) << "no key in: " << message; }
   for (const std::string& text : input.also_contains) {
     EXPECT_NE(message.find(text), std::string::npos) << "no '" << text << "' in: " << message;
   }
@@ -166,7 +166,7 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTest, RunExitsTwoWithOneLineAndWritesNothing) {
   const BadInput& input = GetParam();
   // Every case file of the table but the missing one must exist, or the test tests nothing.
-  if (input.name != "missing_file") ASSERT_TRUE(fs::exists(data_path(input.file))) << data_path(input.file);
+  if (input.name != "missing_file") { ASSERT_TRUE(fs::exists(data_path(input.file))) << data_path(input.file); }
   TempDir tmp;
   const fs::path out = tmp.path() / "out";
   std::vector<std::string> args = arguments("run", input);

@@ -120,7 +120,7 @@ TEST_P(CapillaryFront, DeltaIntegratesToHalfOnTheResinSideAndOneAcrossTheFront) 
     for (long i = 0; i < front; ++i) resin_side += dx * norm(colour_gradient({(i + 0.5) * dx, (j + 0.5) * dx}, f.air, kernel));
     for (long i = front; i < nx; ++i) {
       const Vec2 n = air_side_normal(f.air.node(i, j), f.resin, kernel);
-      if (norm(n) > 0.0) EXPECT_LT(n.x, 0.0) << "air node " << i << " " << j;  // toward the resin
+      if (norm(n) > 0.0) { EXPECT_LT(n.x, 0.0) << "air node " << i << " " << j; }  // toward the resin
       air_side += dx * norm(n);
     }
     const double total = resin_side + air_side;

@@ -59,7 +59,7 @@ TEST(FillTimeMap, CrossingTimeIsInterpolatedBetweenUpdates) {
   map.update(P, 4.0);
   EXPECT_EQ(map.wetted_nodes(), 11u);
   for (std::size_t k = 0; k < map.nodes().size(); ++k)
-    if (norm(map.nodes()[k] - lattice.node(1, 3)) < 1e-12) EXPECT_NEAR(map.fill_times()[k], 2.0 + 5.0 / 7.0, 1e-12);
+    if (norm(map.nodes()[k] - lattice.node(1, 3)) < 1e-12) { EXPECT_NEAR(map.fill_times()[k], 2.0 + 5.0 / 7.0, 1e-12); }
 }
 
 TEST(FillTimeMap, WritesOneCsvRowPerNodeWithNanForDryNodes) {

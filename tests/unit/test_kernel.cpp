@@ -171,7 +171,7 @@ TEST(KernelLattice, PartitionOfUnityAndFirstMoment) {
       }
     }
     // The brief's 1 % holds for every case but Wendland C2 at h = 1.3 dx (1.05 %).
-    if (!(mc.kernel == KernelType::wendland_c2 && mc.ratio == 1.3)) EXPECT_LT(worst_unity, 0.01);
+    if (!(mc.kernel == KernelType::wendland_c2 && mc.ratio == 1.3)) { EXPECT_LT(worst_unity, 0.01); }
   }
 }
 
@@ -226,8 +226,8 @@ TEST(KernelSign, QuarticIsNegativeExactlyBetween1696And2) {
   // Positive below the root, negative from there to s = 2 (where the polynomial has a double zero).
   for (int k = 0; k <= 4000; ++k) {
     const double s = k * 5e-4;
-    if (s < root - 1e-9) EXPECT_GT(kernel.value(s * h), 0.0) << "s = " << s;
-    if (s > root + 1e-9 && s < 2.0) EXPECT_LT(kernel.value(s * h), 0.0) << "s = " << s;
+    if (s < root - 1e-9) { EXPECT_GT(kernel.value(s * h), 0.0) << "s = " << s; }
+    if (s > root + 1e-9 && s < 2.0) { EXPECT_LT(kernel.value(s * h), 0.0) << "s = " << s; }
   }
   // The minimum over [0, 2], by golden section on the tail.
   double a = root, b = 2.0;

@@ -149,7 +149,7 @@ TEST(NeighbourSearch, WantsListAndGroupFilteringMatchBruteForce) {
     expect_same_lists(c, only_wants, "wants_list");
     const NeighbourLists l = find_neighbours(c.x, c.y, only_wants);
     for (std::size_t i = 0; i < c.size(); ++i)
-      if (!only_wants.wants_list[i]) EXPECT_EQ(l.count(i), 0u);
+      if (!only_wants.wants_list[i]) { EXPECT_EQ(l.count(i), 0u); }
   }
   {
     NeighbourSearchOptions only_group = options;

@@ -33,7 +33,7 @@ TEST(CapillaryStrip, CsfForceLowersTheGatePressureByTheCapillaryPressure) {
     while (wet.time() < fraction * length / U) {
       dry.step();
       wet.step();
-      if (wet.steps() % 100 == 0) ASSERT_EQ(wet.check_health(0.03), "");
+      if (wet.steps() % 100 == 0) { ASSERT_EQ(wet.check_health(0.03), ""); }
     }
     const lcmsph::FlowDiagnostics d0 = dry.diagnostics(), d1 = wet.diagnostics();
     const double shift = d1.gate_pressures[0] - d0.gate_pressures[0];

@@ -23,7 +23,7 @@ TEST(DarcyFillOracleCase1, FillsAtUwAndSymmetrically) {
   for (double t = 0.05; t <= 1.6 + 1e-9; t += 0.05) {
     fv.run_until(t);
     if (t_vent < 0 && fv.state().vented_volume > 0) t_vent = t;
-    if (t_vent < 0) EXPECT_NEAR(fv.state().filled_fraction, t / 2.4, 1e-9) << "t = " << t;
+    if (t_vent < 0) { EXPECT_NEAR(fv.state().filled_fraction, t / 2.4, 1e-9) << "t = " << t; }
     if (std::abs(t - 0.5) < 1e-9 || std::abs(t - 1.0) < 1e-9)
       std::printf("[ oracle case 1 ] t = %.2f s: filled %.4f, gate pressure %.0f Pa, %ld steps\n", t,
                   fv.state().filled_fraction, fv.state().gate_pressures[0], fv.state().steps);
@@ -34,8 +34,9 @@ TEST(DarcyFillOracleCase1, FillsAtUwAndSymmetrically) {
   const auto& x = fv.cells();
   for (std::size_t a = 0; a < x.size(); ++a)
     for (std::size_t b = 0; b < x.size(); ++b)
-      if (std::abs(x[a].x + x[b].x - 0.08) < 1e-9 && std::abs(x[a].y - x[b].y) < 1e-9)
+      if (std::abs(x[a].x + x[b].x - 0.08) < 1e-9 && std::abs(x[a].y - x[b].y) < 1e-9) {
         EXPECT_NEAR(fv.fill_factors()[a], fv.fill_factors()[b], 1e-9);
+      }
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ TEST(SingleGate, WettedAreaGrowsAtUwAndTheFrontIsSymmetric) {
   for (double t_check : {0.125, 0.25, 0.5}) {
     while (solver.time() < t_check - 0.5 * period) {
       solver.step();
-      if (solver.steps() % 200 == 0) ASSERT_EQ(solver.check_health(0.05), "");
+      if (solver.steps() % 200 == 0) { ASSERT_EQ(solver.check_health(0.05), ""); }
     }
     double sum = 0.0, t_sum = 0.0;
     long samples = 0;

@@ -53,7 +53,7 @@ void check_strip(const std::string& example) {
     const double t = fraction * kStripLength / U;
     while (solver.time() < t) {
       solver.step();
-      if (solver.steps() % 100 == 0) ASSERT_EQ(solver.check_health(0.03), "");
+      if (solver.steps() % 100 == 0) { ASSERT_EQ(solver.check_health(0.03), ""); }
     }
     const lcmsph::FlowDiagnostics d = solver.diagnostics();
     max_density_variation = std::max(max_density_variation, d.max_density_variation);

@@ -123,7 +123,7 @@ void run_square_mold(const std::string& kernel, double end_time) {
         ASSERT_NEAR(mass, injected_mass, 1e-12 * injected_mass) << "resin mass at t = " << solver.time();
       }
     }
-    if (solver.steps() % 100 == 0) ASSERT_EQ(solver.check_health(0.03), "");
+    if (solver.steps() % 100 == 0) { ASSERT_EQ(solver.check_health(0.03), ""); }
     if (solver.steps() % 200 == 0) {
       const double tol = 0.1 * dx;
       for (std::size_t i = 0; i < P.size(); ++i) {
