@@ -15,6 +15,13 @@ endif()
 
 option(LCMSPH_BUILD_TESTS "Build the test suite" ON)
 option(LCMSPH_WERROR "Treat compiler warnings as errors (scripts/test.sh turns it on)" OFF)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built here (scripts/test.sh builds the
+# unit tests so in build-sanitize/ and runs them); any report aborts the test that caused it.
+option(LCMSPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(LCMSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 # Every target of ours builds with the same warnings (and, with LCMSPH_WERROR, fails on one).
 # GCC 12 has two false positives here, both fixed in GCC 13: -Wmaybe-uninitialized in its own AVX-512

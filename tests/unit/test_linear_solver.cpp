@@ -208,6 +208,9 @@ long resident_bytes() {
 // hypre objects are made and destroyed in every call: repeating a solve must not grow memory.
 TEST(LinearSolver, RepeatedAmgSolvesDoNotLeak) {
   if (!amg_available()) GTEST_SKIP() << "built without hypre";
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer holds freed memory in quarantine; LeakSanitizer checks leaks instead";
+#endif
   const PoissonProblem p = poisson_9point(30);
   auto solver = make_linear_solver(LinearSolverKind::amg, 1e-8, p.b.size());
   Eigen::VectorXd x;
