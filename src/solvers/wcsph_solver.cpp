@@ -201,7 +201,8 @@ double WcsphSolver::filled_fraction() const {
   const Particles& P = particles_;
   double volume = 0.0;
   const std::size_t n = P.size();
-#pragma omp parallel for schedule(static) reduction(+ : volume)
+  // A sequential sum: a parallel reduction would add in an order that depends on the thread count,
+  // and the fill's end (and every output) would then too.
   for (std::size_t i = 0; i < n; ++i)
     if (P.kind[i] == ParticleKind::resin) volume += P.m[i] / P.rho[i];
   return volume / derived_.cavity_area;
@@ -211,6 +212,7 @@ void WcsphSolver::fill_cavity_with_resin() {
   const double rho0 = derived_.model.rest_density;
   for (const Vec2& node : seed_cavity_nodes(mold_, make_lattice(mold_, derived_.model.spacing)))
     particles_.push_back(node.x, node.y, 0.0, 0.0, rho0, rho0 * particle_volume_, ParticleKind::resin, 0);
+  initial_resin_mass_ = resin_diagnostics(particles_, derived_.model.spacing, rho0, derived_.cavity_area).resin_mass;
   lists_stale_ = true;
 }
 
