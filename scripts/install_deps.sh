@@ -10,6 +10,7 @@ LCMSPH_PACKAGES=(
   libgtest-dev libbenchmark-dev
   libhypre-dev
   python3-matplotlib python3-numpy
+  clang libclang-rt-14-dev
 )
 
 lcmsph_install_deps() {
