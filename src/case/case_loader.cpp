@@ -11,6 +11,7 @@
 #include "case/case_schema.hpp"
 #include "case/did_you_mean.hpp"
 #include "case/overrides.hpp"
+#include "case/utf8.hpp"
 #include "case/table_reader.hpp"
 #include "case/toml_writer.hpp"
 #include "physics/capillary_csf.hpp"
@@ -43,6 +44,13 @@ std::string first_message_line(const std::string& message) {
 }
 
 TomlValue parse_toml(const std::string& text, const std::string& name) {
+  if (const auto bad = case_detail::first_invalid_utf8(text)) {
+    const std::string_view before(text.data(), *bad);
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
+    throw CaseError(fmt::format("{}:{}: not UTF-8: byte 0x{:02X} at column {} (a TOML file must be UTF-8)", name,
+                                line, static_cast<unsigned>(static_cast<unsigned char>(text[*bad])), *bad - line_start + 1));
+  }
   std::istringstream stream(text);
   try {
     return toml::parse<toml::preserve_comments>(stream, name);

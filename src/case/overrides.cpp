@@ -1,5 +1,7 @@
 #include "case/overrides.hpp"
 
+#include "case/utf8.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -70,10 +72,13 @@ std::optional<TomlValue> parse_as_toml_value(const std::string& value_text, cons
 // The value is parsed as a one-line TOML document named after the override, so it carries that
 // name as its source location.
 TomlValue parse_override_value(const Override& override_) {
+  // TOML is UTF-8 (and toml11 misreads some other bytes: see utf8.hpp).
+  if (first_invalid_utf8(override_.value_text)) fail_override(override_.text, "the value is not UTF-8 text");
   const std::string source = override_source_name(override_.text);
   if (auto value = parse_as_toml_value(override_.value_text, source)) return *value;
   // A bare word such as `auto` stands for the string "auto": spares quoting through the shell.
-  return *parse_as_toml_value(quote_toml_string(override_.value_text), source);
+  if (auto word = parse_as_toml_value(quote_toml_string(override_.value_text), source)) return *word;
+  fail_override(override_.text, "the value is neither a TOML value nor a plain word");
 }
 
 std::vector<const TomlValue*> entries_of_kind(const TomlValue& root, const std::string& kind) {
