@@ -84,17 +84,16 @@ void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, c
   const std::size_t n = P.size();
   const std::size_t m = roles.unknowns;
   // Particles of each unknown (CSR by a counting sort).
-  std::vector<std::uint32_t> tied_start(m + 1, 0), tied(n);
+  std::vector<std::uint32_t> tied_start(m + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (roles.unknown[i] >= 0) ++tied_start[static_cast<std::size_t>(roles.unknown[i]) + 1];
   for (std::size_t u = 0; u < m; ++u) tied_start[u + 1] += tied_start[u];
-  std::size_t tied_count = tied_start[m];
+  std::vector<std::uint32_t> tied(tied_start[m]);
   {
     std::vector<std::uint32_t> fill(tied_start.begin(), tied_start.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       if (roles.unknown[i] >= 0) tied[fill[static_cast<std::size_t>(roles.unknown[i])]++] = static_cast<std::uint32_t>(i);
   }
-  tied.resize(tied_count);
   // Room per row: its particles' list lengths plus the diagonal.
   std::vector<std::size_t> room(m + 1, 0);
   for (std::size_t u = 0; u < m; ++u) {

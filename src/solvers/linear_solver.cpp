@@ -32,47 +32,25 @@ class EigenCgSolver final : public PressureLinearSolver {
   explicit EigenCgSolver(double tolerance) : tolerance_(tolerance) {}
 
   LinearSolveReport solve(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    if (A.rows() != A.cols() || b.size() != A.rows())
-      throw std::invalid_argument("linear solve: A must be square and b the size of A");
-    LinearSolveReport report;
-    report.method = name();
-    if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
-    const double b_norm = b.norm();
-    if (b_norm == 0.0) {  // the solution of an SPD system with b = 0 is 0
-      x.setZero();
-      report.converged = true;
-      return report;
-    }
-    cg_.compute(A);
-    matrix_ = &A;
-    return iterate(b, x, tolerance_, report);
+    factorize(A, b, x);
+    return iterate(b, x, tolerance_);
   }
 
   std::pair<LinearSolveReport, LinearSolveReport> solve_two(const SparseMatrixRM& A, const Eigen::VectorXd& b,
                                                             Eigen::VectorXd& x, const Eigen::VectorXd& b2,
                                                             Eigen::VectorXd& x2, double tolerance2) override {
     if (omp_get_max_threads() < 2 || omp_in_parallel()) return PressureLinearSolver::solve_two(A, b, x, b2, x2, tolerance2);
-    if (A.rows() != A.cols() || b.size() != A.rows() || b2.size() != A.rows())
-      throw std::invalid_argument("linear solve: A must be square and b the size of A");
-    LinearSolveReport first, second;
-    first.method = second.method = name();
-    if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
+    if (b2.size() != A.rows()) throw std::invalid_argument("linear solve: b2 must be the size of A");
+    factorize(A, b, x);
     if (x2.size() != A.rows()) x2 = Eigen::VectorXd::Zero(A.rows());
-    cg_.compute(A);
-    matrix_ = &A;
+    LinearSolveReport first, second;
     // The factor is only read by both (IncompleteCholesky::solve is const); each CG has its own state.
 #pragma omp parallel sections num_threads(2)
     {
 #pragma omp section
-      {
-        if (b.norm() == 0.0) finish_zero(x, first);
-        else iterate(b, x, tolerance_, first);
-      }
+      first = iterate(b, x, tolerance_);
 #pragma omp section
-      {
-        if (b2.norm() == 0.0) finish_zero(x2, second);
-        else iterate_beside(b2, x2, tolerance2, second);
-      }
+      second = iterate(b2, x2, tolerance2);
     }
     return {first, second};
   }
@@ -80,34 +58,44 @@ class EigenCgSolver final : public PressureLinearSolver {
   LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
     if (matrix_ == nullptr || b.size() != matrix_->rows())
       throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
+    if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
+    return iterate(b, x, tolerance);
+  }
+
+  std::string name() const override { return "cg+ic"; }
+
+ private:
+  // Checks the sizes, sizes the warm start and computes the incomplete factor of A.
+  void factorize(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    if (A.rows() != A.cols() || b.size() != A.rows())
+      throw std::invalid_argument("linear solve: A must be square and b the size of A");
+    if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
+    factor_.compute(A);
+    matrix_ = &A;
+  }
+
+  // Eigen's CG routine on the last matrix and its factor, from the guess in x. It stops on its
+  // recursively updated residual, which can drift just above the tolerance from the true one; a
+  // restart from the current x (at most twice) closes that gap. Const, so that two can run at once.
+  LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const {
     LinearSolveReport report;
     report.method = name();
-    if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
-    if (b.norm() == 0.0) {
+    const SparseMatrixRM& A = *matrix_;
+    const double b_norm = b.norm();
+    if (b_norm == 0.0) {  // the solution of an SPD system with b = 0 is 0
       x.setZero();
       report.converged = true;
       return report;
     }
-    return iterate(b, x, tolerance, report);
-  }
-
- private:
-  static void finish_zero(Eigen::VectorXd& x, LinearSolveReport& report) {  // an SPD system with b = 0
-    x.setZero();
-    report.converged = true;
-  }
-
-  // As iterate, through Eigen's CG routine itself (its solver object is busy with the other system),
-  // on the same matrix and factor.
-  LinearSolveReport iterate_beside(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
-                                   LinearSolveReport& report) const {
-    const SparseMatrixRM& A = *matrix_;
-    const double b_norm = b.norm();
+    if (factor_.info() != Eigen::Success) {  // no positive pivot even after Eigen's diagonal shifts
+      report.relative_residual = (b - A * x).norm() / b_norm;
+      return report;
+    }
     const int max_iterations = max_cg_iterations(A.rows());
     for (int attempt = 0; attempt < 3 && report.iterations < max_iterations; ++attempt) {
       Eigen::Index iterations = max_iterations - report.iterations;
       double error = tolerance;
-      Eigen::internal::conjugate_gradient(A.selfadjointView<Eigen::Lower>(), b, x, cg_.preconditioner(), iterations, error);
+      Eigen::internal::conjugate_gradient(A.selfadjointView<Eigen::Lower>(), b, x, factor_, iterations, error);
       report.iterations += static_cast<int>(iterations);
       report.relative_residual = (b - A * x).norm() / b_norm;
       if (report.relative_residual <= tolerance || !std::isfinite(report.relative_residual)) break;
@@ -116,35 +104,12 @@ class EigenCgSolver final : public PressureLinearSolver {
     return report;
   }
 
-  LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, LinearSolveReport& report) {
-    const SparseMatrixRM& A = *matrix_;
-    const double b_norm = b.norm();
-    cg_.setTolerance(tolerance);
-    const int max_iterations = max_cg_iterations(A.rows());
-    // CG stops on its recursively updated residual, which can drift just above the tolerance from the
-    // true one; a restart from the current x (at most twice) closes that gap.
-    for (int attempt = 0; attempt < 3 && report.iterations < max_iterations; ++attempt) {
-      cg_.setMaxIterations(max_iterations - report.iterations);
-      x = cg_.solveWithGuess(b, x);
-      report.iterations += static_cast<int>(cg_.iterations());
-      report.relative_residual = (b - A * x).norm() / b_norm;
-      if (report.relative_residual <= tolerance || cg_.info() == Eigen::NumericalIssue) break;
-    }
-    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance;
-    return report;
-  }
-
- public:
-  std::string name() const override { return "cg+ic"; }
-
- private:
-  using Preconditioner = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
   // Lower: the product reads only the lower triangle, sequentially. Lower|Upper would use Eigen's
   // OpenMP row-parallel product instead: no faster on one thread, and 2-60x slower (measured) when the
   // 2 cores are shared with other work, as its threads wait on each other every iteration.
-  using Solver = Eigen::ConjugateGradient<SparseMatrixRM, Eigen::Lower, Preconditioner>;
+  using Preconditioner = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
   double tolerance_;
-  Solver cg_;                               // holds the incomplete factor of the last matrix
+  Preconditioner factor_;                   // the incomplete factor of the last matrix
   const SparseMatrixRM* matrix_ = nullptr;  // the last matrix (the caller's)
 };
 
