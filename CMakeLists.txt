@@ -44,16 +44,17 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)  # CRC-32 of the checkpoints
 
 # The library: one directory per stage of the data flow (case -> geometry -> particles -> solver -> output).
 file(GLOB LCMSPH_SOURCES CONFIGURE_DEPENDS
   src/case/*.cpp src/geometry/*.cpp src/sph/*.cpp src/physics/*.cpp
-  src/boundary/*.cpp src/solvers/*.cpp src/output/*.cpp)
+  src/boundary/*.cpp src/solvers/*.cpp src/output/*.cpp src/checkpoint/*.cpp)
 add_library(lcmsph_core STATIC ${LCMSPH_SOURCES})
 target_include_directories(lcmsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 lcmsph_warnings(lcmsph_core)
 target_link_libraries(lcmsph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 fmt::fmt
-  nlohmann_json::nlohmann_json Eigen3::Eigen)
+  nlohmann_json::nlohmann_json Eigen3::Eigen ZLIB::ZLIB)
 target_compile_definitions(lcmsph_core PUBLIC LCMSPH_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 
 # Optional: hypre's BoomerAMG for large pressure systems (Debian's libhypre-dev, built on Open MPI).

@@ -55,9 +55,12 @@ void print_gates(const Case& c) {
 
 }  // namespace
 
-int check_command(const std::string& case_file, const std::vector<std::string>& overrides) {
+int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force) {
   const std::optional<Case> c = load_validated_case(case_file, overrides);
   if (!c) return 2;
+  bool refused = false;
+  const RunCost cost = costly_case_check(*c, case_file, "", force, refused);  // before seeding anything
+  if (refused) return 2;
   const bool darcy = c->simulation.solver == "darcy";
   const Seeded seeded = darcy ? seed_darcy(*c) : seed_wcsph(*c);
   const DerivedParameters& d = seeded.derived;
@@ -80,8 +83,8 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
     // No sound speed: the Darcy solver is incompressible; its step follows the front's speed.
     fmt::print("  time step dt       about {:.4g} s (darcy.courant h / U{}); the solver follows the front's "
                "speed (and half the largest)\n", d.darcy_time_step, c->darcy.max_time_step ? ", at most darcy.max_time_step" : "");
-    const auto steps = static_cast<long long>(std::ceil(c->simulation.end_time / d.darcy_time_step));
-    fmt::print("  steps to end time  about {} (end time {:.4g} s)\n", steps, c->simulation.end_time);
+    fmt::print("  steps to end time  about {:.3g} (end time {:.4g} s; the run stops when the mold is full)\n",
+               c->simulation.end_time / d.darcy_time_step, c->simulation.end_time);
   } else {
     fmt::print("  sound speed c_s    {:.4g} m/s ({})\n", m.sound_speed, d.sound_speed_source);
     fmt::print("  time step dt       {:.4g} s (limited by {}); Darcy relaxation time {:.3g} s\n", d.time_step,
@@ -105,6 +108,9 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
     fmt::print("  Reynolds number    {:.3g} (rho eps U sqrt(K) / mu, U = {:.4g} m/s)\n", d.reynolds_number,
                d.max_gate_velocity);
   }
+  fmt::print("  estimated cost     {:.3g} steps, {:.3g} particle-steps: about {} of wall time on 2 cores, {} of "
+             "memory, {} of output\n", cost.steps, cost.particle_steps, human_duration(cost.wall_seconds),
+             human_bytes(cost.memory_bytes), human_bytes(cost.output_bytes));
   fmt::print("  pore radius r_c    {:.4g} m (eq. 4, sqrt(8 K / eps))\n", d.pore_radius);
   if (c->resin.surface_tension > 0.0) {
     fmt::print("  capillary number   {:.3g} (mu U / gamma)\n", d.capillary_number);

@@ -11,6 +11,9 @@ struct RunArguments {
   std::vector<std::string> overrides;
   int threads = 0;      // 0: OpenMP's default
   bool plot = false;    // draw the figures (lcmsph plot) once the run has ended
+  std::string resume_dir;  // continue the interrupted run in this output directory
+  bool overwrite = false;  // replace the results of another case in the output directory
+  bool force = false;      // run a case whose estimated cost is beyond this machine
 };
 
 struct CompareArguments {
@@ -26,6 +29,6 @@ int run_command(const RunArguments& args);
 int plot_command(const std::string& out_dir, const std::string& figure_dir);
 int compare_command(const CompareArguments& args);
 int python_tool(const std::vector<std::string>& arguments);
-int check_command(const std::string& case_file, const std::vector<std::string>& overrides);
+int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force);
 
 }  // namespace lcmsph::app

@@ -11,13 +11,18 @@ int main(int argc, char** argv) {
 
   lcmsph::app::RunArguments run_args;
   CLI::App* run = cli.add_subcommand("run", "run a case and write its results");
-  run->add_option("case", run_args.case_file, "case file (TOML)")->required();
+  run->add_option("case", run_args.case_file, "case file (TOML); none with --resume");
   run->add_option("--out", run_args.out_dir, "output directory (default: runs/<case name>)");
   run->add_option("--set", run_args.overrides, "override a case value: KEY=VALUE, e.g. resin.viscosity=0.2")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   run->add_option("--threads", run_args.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 4096));
   run->add_flag("--plot", run_args.plot, "draw the figures into OUT_DIR/figures when the run ends");
+  run->add_option("--resume", run_args.resume_dir,
+                  "continue the interrupted run in this output directory from its last sound checkpoint");
+  run->add_flag("--overwrite", run_args.overwrite,
+                "write into an output directory that holds another case's results (its lcmsph files are removed)");
+  run->add_flag("--force", run_args.force, "run even when the estimated cost (memory, time) is beyond this machine");
 
   std::string check_case;
   std::vector<std::string> check_overrides;
@@ -26,6 +31,8 @@ int main(int argc, char** argv) {
   check->add_option("--set", check_overrides, "override a case value: KEY=VALUE")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  bool check_force = false;
+  check->add_flag("--force", check_force, "report the case even when its estimated cost is beyond this machine");
 
   std::string plot_dir, plot_figures;
   CLI::App* plot = cli.add_subcommand("plot", "draw the figures of a run (PNG, into OUT_DIR/figures)");
@@ -52,7 +59,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (*run) return lcmsph::app::run_command(run_args);
-  if (*check) return lcmsph::app::check_command(check_case, check_overrides);
+  if (*check) return lcmsph::app::check_command(check_case, check_overrides, check_force);
   if (*plot) return lcmsph::app::plot_command(plot_dir, plot_figures);
   if (*compare) return lcmsph::app::compare_command(compare_args);
   return 2;

@@ -111,6 +111,8 @@ struct DarcySettings {
 struct OutputSettings {
   bool snapshots = true;                   // particles.pvd + particles/*.vtp
   double snapshot_interval = 0.0;          // s; 0 means every output interval
+  double checkpoint_interval = 0.0;        // simulated s between checkpoints; 0: none by simulated time
+  double checkpoint_wall_interval = 600.0; // wall-clock s between checkpoints; 0: none by wall time
 };
 
 struct Case {

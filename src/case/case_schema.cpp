@@ -24,7 +24,7 @@ const std::vector<TableSchema>& all_tables() {
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
       {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure"}},
       {"vent", true, {"name", "from", "to"}},
-      {"output", false, {"snapshots", "snapshot_interval"}},
+      {"output", false, {"snapshots", "snapshot_interval", "checkpoint_interval", "checkpoint_wall_interval"}},
   };
   return tables;
 }

@@ -140,6 +140,10 @@ OutputSettings read_output(const TableReader& output) {
   settings.snapshots = output.boolean_or("snapshots", settings.snapshots);
   settings.snapshot_interval =
       output.number_or("snapshot_interval", settings.snapshot_interval, Interval::non_negative());
+  settings.checkpoint_interval =
+      output.number_or("checkpoint_interval", settings.checkpoint_interval, Interval::non_negative());
+  settings.checkpoint_wall_interval =
+      output.number_or("checkpoint_wall_interval", settings.checkpoint_wall_interval, Interval::non_negative());
   return settings;
 }
 

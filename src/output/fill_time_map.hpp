@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "checkpoint/state_stream.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
 #include "sph/cloud_in_cell.hpp"
@@ -28,6 +29,10 @@ class FillTimeMap {
 
   // CSV "x_m,y_m,fill_time_s", one row per cavity node, "nan" for nodes never wetted; written atomically.
   void write_csv(const std::filesystem::path& file) const;
+
+  // Checkpoints: the times found so far and the occupancy of the last update.
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);  // throws CheckpointError for another cavity's node count
 
  private:
   NodeGrid grid_;

@@ -1,10 +1,17 @@
 #include "output/timeseries_writer.hpp"
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string_view>
+
+#include "output/atomic_file.hpp"
+#include "output/output_error.hpp"
 
 namespace lcmsph {
 
@@ -27,19 +34,72 @@ std::string csv_number(double value) {
   return fmt::format("{}", value);
 }
 
+std::filesystem::path partial_path_of(const std::filesystem::path& csv) {
+  std::filesystem::path partial = csv;
+  partial += ".partial";
+  return partial;
+}
+
+[[noreturn]] void fail(std::string_view what, const std::filesystem::path& file, int error) {
+  throw OutputError(fmt::format("cannot {} '{}': {}", what, file.string(), std::strerror(error)));
+}
+
 }  // namespace
 
+TimeseriesWriter::TimeseriesWriter(std::filesystem::path csv, std::vector<std::string> columns, std::FILE* file,
+                                   std::uint64_t bytes)
+    : path_(std::move(csv)), partial_(partial_path_of(path_)), columns_(std::move(columns)), file_(file), bytes_(bytes) {}
+
 TimeseriesWriter::TimeseriesWriter(std::filesystem::path csv, std::vector<std::string> columns)
-    : path_(std::move(csv)), columns_(std::move(columns)) {
+    : path_(std::move(csv)), partial_(partial_path_of(path_)), columns_(std::move(columns)) {
   if (columns_.empty()) throw std::invalid_argument("TimeseriesWriter: no columns given");
-  out_.open(path_, std::ios::out | std::ios::trunc);
-  if (!out_) throw std::runtime_error(fmt::format("cannot open '{}' for writing", path_.string()));
+  file_ = std::fopen(partial_.c_str(), "wb");
+  if (file_ == nullptr) fail("open for writing", partial_, errno);
+  write_line(header());
+}
+
+TimeseriesWriter TimeseriesWriter::resume(std::filesystem::path csv, std::vector<std::string> columns,
+                                          std::uint64_t bytes) {
+  TimeseriesWriter writer(std::move(csv), std::move(columns), nullptr, bytes);
+  const std::filesystem::path& partial = writer.partial_;
+  std::error_code error;
+  // Killed between ending the series and writing summary.json: the series is whole but the run is
+  // not recorded as ended; take it back.
+  if (!std::filesystem::exists(partial) && std::filesystem::exists(writer.path_))
+    std::filesystem::rename(writer.path_, partial, error);
+  const std::uintmax_t size = std::filesystem::file_size(partial, error);
+  if (error) throw OutputError(fmt::format("cannot resume '{}': {}", partial.string(), error.message()));
+  if (size < bytes)
+    throw OutputError(fmt::format("cannot resume '{}': it holds {} bytes, the checkpoint expects at least {}",
+                                  partial.string(), size, bytes));
+  if (::truncate(partial.c_str(), static_cast<off_t>(bytes)) != 0) fail("truncate", partial, errno);
+  writer.file_ = std::fopen(partial.c_str(), "r+b");
+  if (writer.file_ == nullptr) fail("open for writing", partial, errno);
+  const std::string expected = writer.header() + "\n";
+  std::string found(expected.size(), '\0');
+  if (std::fread(found.data(), 1, found.size(), writer.file_) != found.size() || found != expected)
+    throw OutputError(fmt::format("cannot resume '{}': its header is not this case's", partial.string()));
+  if (std::fseek(writer.file_, 0, SEEK_END) != 0) fail("seek in", partial, errno);
+  return writer;
+}
+
+TimeseriesWriter::TimeseriesWriter(TimeseriesWriter&& other) noexcept
+    : path_(std::move(other.path_)), partial_(std::move(other.partial_)), columns_(std::move(other.columns_)),
+      file_(other.file_), bytes_(other.bytes_) {
+  other.file_ = nullptr;
+}
+
+TimeseriesWriter::~TimeseriesWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+std::string TimeseriesWriter::header() const {
   std::string header;
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     if (i > 0) header += ',';
     header += csv_field(columns_[i]);
   }
-  write_line(header);
+  return header;
 }
 
 void TimeseriesWriter::append(const std::vector<double>& row) {
@@ -56,9 +116,26 @@ void TimeseriesWriter::append(const std::vector<double>& row) {
 }
 
 void TimeseriesWriter::write_line(const std::string& line) {
-  out_ << line << '\n';
-  out_.flush();
-  if (!out_) throw std::runtime_error(fmt::format("error writing '{}'", path_.string()));
+  if (file_ == nullptr) throw OutputError(fmt::format("'{}' is closed", partial_.string()));
+  const std::string text = line + '\n';
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), file_) != text.size() || std::fflush(file_) != 0)
+    fail("write", partial_, errno != 0 ? errno : EIO);
+  bytes_ += text.size();
+}
+
+void TimeseriesWriter::sync() {
+  if (file_ == nullptr) return;
+  if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0) fail("flush to disk", partial_, errno);
+}
+
+void TimeseriesWriter::finish() {
+  sync();
+  const int closed = std::fclose(file_);
+  file_ = nullptr;
+  if (closed != 0) fail("close", partial_, errno);
+  if (::rename(partial_.c_str(), path_.c_str()) != 0) fail(fmt::format("rename '{}' to", partial_.string()), path_, errno);
+  sync_directory(path_.parent_path());
 }
 
 }  // namespace lcmsph

@@ -31,6 +31,13 @@ class PvdCollection {
   // the .pvd file's directory.
   void add(double time, const std::string& relative_vtp_path);
 
+  // For checkpoints: the frames so far, and putting them back (the file is rewritten).
+  const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+  void restore_frames(std::vector<std::pair<double, std::string>> frames) {
+    frames_ = std::move(frames);
+    rewrite();
+  }
+
  private:
   void rewrite() const;
 

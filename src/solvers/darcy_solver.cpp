@@ -454,11 +454,4 @@ nlohmann::json DarcySolver::summary_json() const {
           {"phase_wall_s", phase_times_.to_json()}};
 }
 
-void DarcySolver::restore(const Particles& state, double time, long long steps) {
-  particles_ = state;
-  time_ = time;
-  steps_ = steps;
-  failure_.clear();
-}
-
 }  // namespace lcmsph

@@ -43,7 +43,8 @@ class DarcySolver final : public FillSolver {
   double filled_fraction() const override;
   double output_pressure_datum() const override { return 0.0; }  // pressures are gauge (ambient = 0)
   nlohmann::json summary_json() const override;
-  void restore(const Particles& state, double time, long long steps) override;
+  void save_state(StateWriter& out) const override;  // in darcy_solver_state.cpp
+  void load_state(StateReader& in) override;
 
   const DarcyGates& gates() const { return gates_; }
   const LinearSolveReport& last_solve() const { return last_solve_; }

@@ -140,7 +140,8 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
   choose_time_step(c, d);
   const double courant_step = c.darcy.courant * m.smoothing_length / d.max_gate_velocity;
   d.darcy_time_step = c.darcy.max_time_step ? std::min(courant_step, *c.darcy.max_time_step) : courant_step;
-  d.steps_to_end = static_cast<long long>(std::ceil(c.simulation.end_time / d.time_step));
+  // Clamped: an absurd end time or step (which run_cost refuses) must not overflow the conversion.
+  d.steps_to_end = static_cast<long long>(std::min(std::ceil(c.simulation.end_time / d.time_step), 9.0e18));
   return d;
 }
 

@@ -15,6 +15,9 @@
 
 namespace lcmsph {
 
+class StateWriter;
+class StateReader;
+
 struct FlowDiagnostics {
   double time = 0.0;
   double filled_fraction = 0.0;      // wetted preform area (sum of particle volumes) / cavity area
@@ -60,8 +63,12 @@ class FillSolver {
   // Solver-specific numbers for summary.json (an object).
   virtual nlohmann::json summary_json() const = 0;
 
-  // Restores a state saved with particles() (the last good state after a divergence).
-  virtual void restore(const Particles& state, double time, long long steps) = 0;
+  // Checkpoints, and the last good state a diverged run goes back to: everything the coming steps
+  // depend on. load_state, on a solver built from the same
+  // case, makes it continue bit for bit as the one that saved it would have (solvers/*_state.cpp).
+  // load_state throws CheckpointError on a state of another layout or another case's sizes.
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual void load_state(StateReader& in) = 0;
 };
 
 // The resin's part of FlowDiagnostics, which both solvers share: particle count, volume, extent (the

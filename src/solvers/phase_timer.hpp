@@ -20,6 +20,7 @@ class PhaseTimes {
     return totals_.size() - 1;
   }
   void add(std::size_t phase, double seconds) { totals_[phase].second += seconds; }
+  const std::vector<std::pair<std::string, double>>& totals() const { return totals_; }
   nlohmann::json to_json() const {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& [name, seconds] : totals_) j[name] = seconds;

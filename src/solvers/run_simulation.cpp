@@ -6,11 +6,11 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "checkpoint/checkpoint_file.hpp"
+#include "checkpoint/state_stream.hpp"
 #include "output/atomic_file.hpp"
-#include "output/fill_time_map.hpp"
 #include "output/progress.hpp"
-#include "output/timeseries_writer.hpp"
-#include "output/vtp_writer.hpp"
+#include "output/run_recorder.hpp"
 #include "solvers/fill_solver.hpp"
 
 namespace lcmsph {
@@ -19,116 +19,57 @@ namespace {
 
 constexpr double kMilestones[] = {0.5, 0.9, 0.95, 0.99};
 constexpr int kHealthCheckEvery = 20;  // steps between NaN / density checks (and good-state backups)
+constexpr std::string_view kPayloadTag = "lcmsph-run";
 
-std::vector<std::string> timeseries_columns(const Case& c) {
-  // filled_fraction_mean: the time average of the filled fraction since the previous row. The gate turns
-  // a whole row of buffer particles into resin at once, every dx / U, so the filled fraction itself is a
-  // staircase about U w t / A; its mean over an output interval of a row period or more is not.
-  std::vector<std::string> columns = {"time_s",        "filled_fraction", "filled_fraction_mean", "front_xmin_m",
-                                      "front_xmax_m",  "front_ymin_m",    "front_ymax_m",
-                                      "max_density_variation"};
-  // Each gate's pressure and, beside it, its resin flow rate (volume per unit depth and time).
-  for (const GateSpec& g : c.gates) {
-    columns.push_back("p_" + g.name + "_Pa");
-    columns.push_back("q_" + g.name + "_m2_s");
-  }
-  for (const char* extra : {"injected_volume_m2", "vented_volume_m2", "resin_particles", "total_particles",
-                            "leaked_particles", "max_speed_m_s", "steps", "injected_mass_kg_m", "resin_mass_kg_m",
-                            "vented_mass_kg_m", "leaked_mass_kg_m", "mass_balance_error"})
-    columns.emplace_back(extra);
-  return columns;
-}
+// The loop's own state: what a checkpoint needs besides the solver's and the recorder's.
+struct LoopState {
+  std::vector<std::pair<double, double>> milestones;  // (fraction, time) reached
+  std::uint64_t next_milestone = 0;
+  long long next_output = 1, next_snapshot = 1, next_checkpoint = 1;
+  double previous_fraction = 0.0;
+  double particle_steps = 0.0;
+  double wall_before = 0.0;  // wall time of the earlier parts of a resumed run
+  int resumes = 0;
+  // The solver's whole state at the last health check that passed (FillSolver::save_state): a run
+  // that diverges goes back to it, counters and gates included.
+  std::string last_good;
 
-std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fraction, long long steps) {
-  std::vector<double> row = {d.time, d.filled_fraction, mean_fraction, d.front_xmin, d.front_xmax,
-                             d.front_ymin, d.front_ymax, d.max_density_variation};
-  for (std::size_t g = 0; g < d.gate_pressures.size(); ++g) {
-    row.push_back(d.gate_pressures[g]);
-    row.push_back(g < d.gate_flow_rates.size() ? d.gate_flow_rates[g] : std::nan(""));
-  }
-  for (double v : {d.injected_volume, d.vented_volume, static_cast<double>(d.resin_particles),
-                   static_cast<double>(d.total_particles), static_cast<double>(d.leaked_particles), d.max_speed,
-                   static_cast<double>(steps), d.initial_resin_mass + d.injected_mass, d.resin_mass, d.vented_mass,
-                   d.leaked_mass, d.mass_balance_error()})
-    row.push_back(v);
-  return row;
-}
-
-// Observers of one run: everything written to the output directory.
-class RunRecorder {
- public:
-  RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver)
-      : case_(c), dir_(dir), series_(dir / "timeseries.csv", timeseries_columns(c)),
-        fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)) {
-    if (c.output.snapshots) {
-      std::filesystem::create_directories(dir / "particles");
-      pvd_.emplace(dir / "particles.pvd");
+  void save(StateWriter& out) const {
+    out.section("loop");
+    out.value<std::uint64_t>(milestones.size());
+    for (const auto& [fraction, time] : milestones) {
+      out.value(fraction);
+      out.value(time);
     }
-    max_gate_pressure_.assign(c.gates.size(), -1e300);
+    for (long long v : {static_cast<long long>(next_milestone), next_output, next_snapshot, next_checkpoint,
+                        static_cast<long long>(resumes)})
+      out.value(v);
+    for (double v : {previous_fraction, particle_steps, wall_before}) out.value(v);
+    out.text(last_good);
   }
-
-  // Called after every step: accumulates the time integral of the filled fraction for the next row.
-  void integrate(double fraction, double dt) {
-    fraction_integral_ += fraction * dt;
-    integrated_time_ += dt;
-  }
-
-  void sample(const FillSolver& solver) {
-    const FlowDiagnostics d = solver.diagnostics();
-    const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
-    fraction_integral_ = integrated_time_ = 0.0;
-    series_.append(timeseries_row(d, mean, solver.steps()));
-    if (d.leaked_particles > leaked_reported_) {
-      fmt::print(stderr, "warning: t = {:.4g} s: {} resin particle(s) found outside the cavity away from any "
-                 "opening and removed (the last at x = {:.5g} m, y = {:.5g} m); the walls did not hold there\n",
-                 d.time, d.leaked_particles - leaked_reported_, d.last_leak.x, d.last_leak.y);
-      leaked_reported_ = d.leaked_particles;
+  void load(StateReader& in) {
+    in.section("loop");
+    const auto count = in.value<std::uint64_t>();
+    if (count > std::size(kMilestones)) throw CheckpointError("checkpoint layout: too many fill milestones");
+    milestones.resize(count);
+    for (auto& [fraction, time] : milestones) {
+      in.value(fraction);
+      in.value(time);
     }
-    max_density_variation_ = std::max(max_density_variation_, d.max_density_variation);
-    for (std::size_t g = 0; g < d.gate_pressures.size(); ++g)
-      max_gate_pressure_[g] = std::max(max_gate_pressure_[g], d.gate_pressures[g]);
-    particles_max_ = std::max(particles_max_, d.total_particles);
+    long long milestone = 0, resumed = 0;
+    for (long long* v : {&milestone, &next_output, &next_snapshot, &next_checkpoint, &resumed}) in.value(*v);
+    next_milestone = static_cast<std::uint64_t>(milestone);
+    resumes = static_cast<int>(resumed);
+    for (double* v : {&previous_fraction, &particle_steps, &wall_before}) in.value(*v);
+    last_good = in.text();
   }
-
-  void track_fill(const FillSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
-  void write_fill_map() const { fill_map_.write_csv(dir_ / "fill_time.csv"); }
-
-  void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name) {
-    if (!pvd_) return;
-    const std::string relative = "particles/" + name + ".vtp";
-    write_vtp(dir_ / relative, particles, time, pressure_datum);
-    pvd_->add(time, relative);
-  }
-
-  void snapshot(const FillSolver& solver) {
-    snapshot(solver.particles(), solver.time(), solver.output_pressure_datum(),
-             fmt::format("snapshot_{:05d}", snapshots_++));
-  }
-
-  RunSummary summary(const FillSolver& solver) const {
-    RunSummary s;
-    s.steps = solver.steps();
-    s.particles_max = particles_max_;
-    s.dt_s = solver.time_step();
-    s.sound_speed_m_s = solver.derived().model.sound_speed;
-    s.max_density_variation = max_density_variation_;
-    for (std::size_t g = 0; g < case_.gates.size(); ++g) s.gates.push_back({case_.gates[g].name, max_gate_pressure_[g]});
-    return s;
-  }
-
- private:
-  const Case& case_;
-  std::filesystem::path dir_;
-  TimeseriesWriter series_;
-  FillTimeMap fill_map_;
-  std::optional<PvdCollection> pvd_;
-  int snapshots_ = 0;
-  double max_density_variation_ = 0.0;
-  std::vector<double> max_gate_pressure_;
-  std::size_t particles_max_ = 0;
-  double fraction_integral_ = 0.0, integrated_time_ = 0.0;
-  std::size_t leaked_reported_ = 0;
 };
+
+std::string state_of(const FillSolver& solver) {
+  StateWriter out;
+  solver.save_state(out);
+  return out.take();
+}
 
 nlohmann::json derived_json(const FillSolver& solver, double wall_s, double particle_steps) {
   const DerivedParameters& d = solver.derived();
@@ -144,6 +85,15 @@ nlohmann::json derived_json(const FillSolver& solver, double wall_s, double part
   };
 }
 
+std::string divergence_advice(const Case& c, const FillSolver& solver, const std::string& problem) {
+  if (c.simulation.solver == "darcy")
+    return fmt::format("{}: the run went unstable; lower darcy.courant (now {:.3g}) or darcy.tolerance, or refine "
+                       "sph.spacing", problem, c.darcy.courant);
+  return fmt::format("{}: the run went unstable; raise sph.sound_speed (now {:.4g} m/s), lower sph.time_step (now "
+                     "{:.4g} s) or sph.cfl, or refine sph.spacing",
+                     problem, solver.derived().model.sound_speed, solver.time_step());
+}
+
 }  // namespace
 
 RunOutcome run_simulation(const Case& c, const RunOptions& options) {
@@ -151,107 +101,163 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   auto wall_elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
-  std::filesystem::create_directories(options.out_dir);
-  write_file_atomically(options.out_dir / "case.toml", c.toml_text);
+  const std::filesystem::path& dir = options.out_dir;
+  write_file_atomically(dir / "case.toml", c.toml_text);
 
   const std::unique_ptr<FillSolver> solver_owner = make_fill_solver(c);
   FillSolver& solver = *solver_owner;
-  RunRecorder recorder(c, options.out_dir, solver);
+  LoopState loop;
+  std::optional<StateReader> resume;
+  if (options.resume_payload) {
+    resume.emplace(*options.resume_payload);
+    resume->section(kPayloadTag);
+    if (resume->text() != c.toml_text) throw CheckpointError("the checkpoint is of another case than case.toml");
+    const int threads = resume->value<int>();
+    if (threads != omp_get_max_threads())
+      fmt::print(stderr, "note: the checkpoint was written on {} thread(s), this run has {} (both solvers give "
+                 "the same bits on 1 and 2 threads: tests/cli/test_determinism.cpp)\n",
+                 threads, omp_get_max_threads());
+    loop.load(*resume);
+  }
+  RunRecorder recorder(c, dir, solver, resume ? &*resume : nullptr);
+  if (resume) {
+    solver.load_state(*resume);
+    if (!resume->at_end()) throw CheckpointError("checkpoint layout: bytes left after the state");
+    ++loop.resumes;
+  } else {
+    loop.previous_fraction = solver.filled_fraction();
+    loop.last_good = state_of(solver);
+    recorder.sample(solver);
+    recorder.snapshot(solver);
+    recorder.track_fill(solver);
+  }
+
+  const CheckpointDirectory checkpoints(dir / "checkpoints");
+  std::filesystem::path last_checkpoint = options.resumed_from;
+  auto last_checkpoint_wall = std::chrono::steady_clock::now();
+  auto write_checkpoint = [&] {
+    StateWriter out;
+    out.section(kPayloadTag);
+    out.text(c.toml_text);
+    out.value<int>(omp_get_max_threads());
+    const double wall_before = loop.wall_before;
+    loop.wall_before += wall_elapsed();  // what a resume adds its own wall time to
+    loop.save(out);
+    loop.wall_before = wall_before;
+    recorder.save_state(out);
+    solver.save_state(out);
+    last_checkpoint = checkpoints.write(solver.steps(), out.bytes());
+    last_checkpoint_wall = std::chrono::steady_clock::now();
+  };
+
   ProgressReporter progress(stderr, c.simulation.end_time, c.simulation.output_interval,
                             options.show_progress && stream_is_terminal(stderr));
   const double output_interval = c.simulation.output_interval;
   const double snapshot_interval = c.output.snapshot_interval > 0 ? c.output.snapshot_interval : output_interval;
+  const double checkpoint_interval = c.output.checkpoint_interval;
+  const double checkpoint_wall_interval = c.output.checkpoint_wall_interval;
   const double density_limit = 5.0 * c.sph.max_density_variation;
+  auto due = [](double t, long long next, double interval) { return t >= next * interval - 1e-9 * interval; };
+  auto advance = [](double t, long long& next, double interval) {
+    while (next * interval <= t + 1e-9 * interval) ++next;
+  };
 
   RunOutcome outcome;
   RunSummary& s = outcome.summary;
-  std::vector<std::pair<double, double>> milestones;
-  std::size_t next_milestone = 0;
-  long long next_output = 1, next_snapshot = 1;
-  double previous_fraction = solver.filled_fraction();
-  Particles last_good = solver.particles();
-  double last_good_time = 0.0;
-  long long last_good_steps = 0;
+  std::optional<double> fill_time;
   std::string status, message;
-
-  recorder.sample(solver);
-  recorder.snapshot(solver);
-  recorder.track_fill(solver);
-  double particle_steps = 0.0;
+  int signal_number = 0;
   while (status.empty()) {
-    particle_steps += static_cast<double>(solver.particles().size());
+    loop.particle_steps += static_cast<double>(solver.particles().size());
     solver.step();
     const double t = solver.time();
     const double fraction = solver.filled_fraction();
-    recorder.integrate(0.5 * (fraction + previous_fraction), solver.time_step());
+    recorder.integrate(0.5 * (fraction + loop.previous_fraction), solver.time_step());
     // Times of crossing by linear interpolation within the step.
     auto crossing_time = [&](double target) {
-      const double tau = (target - previous_fraction) / std::max(fraction - previous_fraction, 1e-300);
+      const double tau = (target - loop.previous_fraction) / std::max(fraction - loop.previous_fraction, 1e-300);
       return t - solver.time_step() * (1.0 - std::clamp(tau, 0.0, 1.0));
     };
-    while (next_milestone < std::size(kMilestones) && fraction >= kMilestones[next_milestone]) {
-      milestones.emplace_back(kMilestones[next_milestone], crossing_time(kMilestones[next_milestone]));
-      ++next_milestone;
+    while (loop.next_milestone < std::size(kMilestones) && fraction >= kMilestones[loop.next_milestone]) {
+      loop.milestones.emplace_back(kMilestones[loop.next_milestone], crossing_time(kMilestones[loop.next_milestone]));
+      ++loop.next_milestone;
     }
     const bool filled = fraction >= c.simulation.fill_threshold;
-    if (filled) s.fill_time_s = crossing_time(c.simulation.fill_threshold);
-    previous_fraction = fraction;
+    if (filled) fill_time = crossing_time(c.simulation.fill_threshold);
+    loop.previous_fraction = fraction;
 
     if (solver.steps() % kHealthCheckEvery == 0) {
       const std::string problem = solver.check_health(density_limit);
       if (!problem.empty()) {
         status = "diverged";
-        message = c.simulation.solver == "darcy"
-                      ? fmt::format("{}: the run went unstable; lower darcy.courant (now {:.3g}) or darcy.tolerance, "
-                                    "or refine sph.spacing", problem, c.darcy.courant)
-                      : fmt::format("{}: the run went unstable; raise sph.sound_speed (now {:.4g} m/s), lower "
-                                    "sph.time_step (now {:.4g} s) or sph.cfl, or refine sph.spacing",
-                                    problem, solver.derived().model.sound_speed, solver.time_step());
+        message = divergence_advice(c, solver, problem);
         recorder.sample(solver);  // the state that failed, so the series and maxima show it
         break;
       }
       recorder.track_fill(solver);
-      last_good = solver.particles();
-      last_good_time = t;
-      last_good_steps = solver.steps();
+      loop.last_good = state_of(solver);
     }
     const bool at_end = t >= c.simulation.end_time - 1e-12 * c.simulation.end_time;
     if (filled) status = "filled";
     else if (at_end) status = "end_time";
-    else if (options.interrupt && options.interrupt->load()) status = "interrupted";
 
-    if (t >= next_output * output_interval - 1e-9 * output_interval || !status.empty()) {
+    const bool sample_now = due(t, loop.next_output, output_interval) || !status.empty();
+    if (sample_now) {
       recorder.sample(solver);
-      while (next_output * output_interval <= t + 1e-9 * output_interval) ++next_output;
+      advance(t, loop.next_output, output_interval);
       progress.update(t, fraction, wall_elapsed());
     }
-    if (t >= next_snapshot * snapshot_interval - 1e-9 * snapshot_interval || !status.empty()) {
+    const bool snapshot_now = due(t, loop.next_snapshot, snapshot_interval) || !status.empty();
+    if (snapshot_now) {
       recorder.snapshot(solver);
-      while (next_snapshot * snapshot_interval <= t + 1e-9 * snapshot_interval) ++next_snapshot;
+      advance(t, loop.next_snapshot, snapshot_interval);
+    }
+    const bool checkpoint_due =
+        (checkpoint_interval > 0.0 && due(t, loop.next_checkpoint, checkpoint_interval)) ||
+        (checkpoint_wall_interval > 0.0 &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall).count() >=
+             checkpoint_wall_interval);
+    if (checkpoint_interval > 0.0) advance(t, loop.next_checkpoint, checkpoint_interval);
+    if (status.empty() && options.interrupt && options.interrupt->load() != 0) {
+      // The checkpoint holds the state after this step's regular outputs; the last row and snapshot
+      // below are for the user's view only (a resume cuts the series back to the checkpoint's rows).
+      signal_number = options.interrupt->load();
+      write_checkpoint();
+      status = "interrupted";
+      if (!sample_now) recorder.sample(solver);
+      if (!snapshot_now) recorder.snapshot(solver);
+    } else if (status.empty() && checkpoint_due) {
+      write_checkpoint();
     }
   }
 
   if (status == "diverged") {
-    solver.restore(last_good, last_good_time, last_good_steps);
-    recorder.snapshot(last_good, last_good_time, solver.output_pressure_datum(), "last_good");
+    StateReader good(loop.last_good);
+    solver.load_state(good);
+    recorder.snapshot(solver.particles(), solver.time(), solver.output_pressure_datum(), "last_good");
   }
-  if (status != "diverged") recorder.track_fill(solver);
-  recorder.write_fill_map();
-  const double wall_s = wall_elapsed();
-  const std::optional<double> fill_time = s.fill_time_s;
+  if (status != "diverged" && status != "interrupted") recorder.track_fill(solver);
+  // An interrupted run keeps timeseries.csv.partial for its resume; the others end their files.
+  if (status != "interrupted") recorder.finish();
+  const double wall_s = loop.wall_before + wall_elapsed();
   s = recorder.summary(solver);
   s.fill_time_s = fill_time;
   s.status = status;
   s.message = message;
   s.wall_s = wall_s;
-  s.fill_milestones = milestones;
-  s.extra = derived_json(solver, wall_s, particle_steps);
+  s.fill_milestones = loop.milestones;
+  s.extra = derived_json(solver, wall_s, loop.particle_steps);
   s.extra.update(solver.summary_json());
-  write_summary_json(options.out_dir / "summary.json", s);
-  progress.finish(fmt::format("{}: t = {:.4g} s, filled {:.2f} %, {} steps, {:.1f} s wall{}", status,
-                              solver.time(), 100.0 * solver.filled_fraction(), solver.steps(), wall_s,
-                              message.empty() ? "" : " - " + message));
-  outcome.exit_code = status == "diverged" ? 3 : status == "interrupted" ? 130 : 0;
+  s.extra["resumes"] = loop.resumes;
+  if (status == "interrupted") {
+    s.message = fmt::format("stopped by signal {}; continue with: lcmsph run --resume {}", signal_number, dir.string());
+    s.extra["checkpoint"] = std::filesystem::relative(last_checkpoint, dir).string();
+  }
+  write_summary_json(dir / "summary.json", s);
+  progress.finish(fmt::format("{}: t = {:.4g} s, filled {:.2f} %, {} steps, {:.1f} s wall{}", status, solver.time(),
+                              100.0 * solver.filled_fraction(), solver.steps(), wall_s,
+                              s.message.empty() ? "" : " - " + s.message));
+  outcome.exit_code = status == "diverged" ? 3 : status == "interrupted" ? 128 + signal_number : 0;
   return outcome;
 }
 

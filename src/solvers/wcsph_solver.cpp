@@ -54,11 +54,20 @@ bool WcsphSolver::needs_air_lattice() const {
 void WcsphSolver::rebuild_neighbours() {
   Particles& P = particles_;
   remove_leaked_resin(P, mold_, 0.25 * derived_.model.spacing, outflow_);
+  // The positions the lists are built from are part of a checkpoint: lists rebuilt from the current
+  // ones would hold other pairs (the skin) in another order, and the sums would differ in the last bits.
+  rebuild_x_ = P.x;
+  rebuild_y_ = P.y;
+  build_lists();
+}
+
+void WcsphSolver::build_lists() {
+  const Particles& P = particles_;
   NeighbourSearchOptions options;
   options.radius = kernel_.support() + skin_;
   options.group.resize(P.size());
   for (std::size_t i = 0; i < P.size(); ++i) options.group[i] = P.kind[i] == ParticleKind::wall ? 1 : 0;
-  lists_ = find_neighbours(P.x, P.y, options);
+  lists_ = find_neighbours(rebuild_x_, rebuild_y_, options);
   fields_.resize(P.size());
   for (auto* v : {&x0_, &y0_, &vx0_, &vy0_, &rho0_}) v->resize(P.size());
   drift_since_rebuild_ = 0.0;
@@ -219,13 +228,6 @@ void WcsphSolver::fill_cavity_with_resin() {
 nlohmann::json WcsphSolver::summary_json() const {
   return {{"solver", "wcsph"}, {"sound_speed_source", derived_.sound_speed_source},
           {"time_step_limit", derived_.time_step_limit}};
-}
-
-void WcsphSolver::restore(const Particles& state, double time, long long steps) {
-  particles_ = state;
-  time_ = time;
-  steps_ = steps;
-  lists_stale_ = true;
 }
 
 }  // namespace lcmsph

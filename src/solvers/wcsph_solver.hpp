@@ -46,12 +46,13 @@ class WcsphSolver final : public FillSolver {
   // the steady state).
   void fill_cavity_with_resin();
 
-  // Restores a state saved with particles() (the last good state after a divergence).
-  void restore(const Particles& state, double time, long long steps) override;
+  void save_state(StateWriter& out) const override;  // in wcsph_solver_state.cpp
+  void load_state(StateReader& in) override;
 
  private:
   bool needs_air_lattice() const;
   void rebuild_neighbours();
+  void build_lists();  // from rebuild_x_, rebuild_y_
   void evaluate_rates();  // accelerations and density rates of the current state into fields_
   void handle_inflow_outflow();
 
@@ -72,6 +73,7 @@ class WcsphSolver final : public FillSolver {
   long long steps_ = 0;
   double skin_ = 0.0;
   double shifting_coefficient_ = 0.0;  // A of particle_shifting.hpp; 0 switches shifting off
+  std::vector<double> rebuild_x_, rebuild_y_;  // positions at the last rebuild of the lists
   double drift_since_rebuild_ = 0.0;  // upper bound of any particle's displacement since the lists were built
   bool lists_stale_ = true;
   double injected_volume_ = 0.0;

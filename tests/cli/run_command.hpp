@@ -34,9 +34,9 @@ inline std::string shell_quoted(const std::string& text) {
   return quoted + "'";
 }
 
-// Runs `lcmsph ARGUMENTS` with ARGUMENTS passed to the shell as written (the caller quotes).
-inline CommandResult run_lcmsph(const std::string& arguments) {
-  const std::string command = shell_quoted(LCMSPH_BINARY) + " " + arguments + " 2>&1";
+// Runs a shell command line as written, capturing stdout and stderr.
+inline CommandResult run_shell(const std::string& line) {
+  const std::string command = "(" + line + ") 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return {-1, "popen failed for: " + command};
   std::string output;
@@ -44,6 +44,11 @@ inline CommandResult run_lcmsph(const std::string& arguments) {
   while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Runs `lcmsph ARGUMENTS` with ARGUMENTS passed to the shell as written (the caller quotes).
+inline CommandResult run_lcmsph(const std::string& arguments) {
+  return run_shell(shell_quoted(LCMSPH_BINARY) + " " + arguments);
 }
 
 // Runs `lcmsph ARGS...`, each argument one shell word.

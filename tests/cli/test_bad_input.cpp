@@ -107,6 +107,13 @@ const std::vector<BadInput>& bad_inputs() {
       {"bad_set_gate_name", "strip_short.toml", {"gate.inlt.velocity=0.2"}, "inlt", {},
        {"--set gate.inlt.velocity=0.2", "did you mean 'inlet'"}, false},
       {"missing_file", "bad/does_not_exist.toml", {}, "", {}, {"cannot open"}},
+      // --- absurd sizes (issue 5): refused up front with the estimated cost ------------------------
+      {"absurd_particle_count", "strip_short.toml", {"sph.spacing=1e-7"}, "sph.spacing", {"spacing ="},
+       {"1.2e+10 particles", "of memory", "this machine has", "--force"}},
+      {"absurd_time_step", "strip_short.toml", {"sph.time_step=1e-30"}, "sph.time_step", {},
+       {"3.2e+29 steps", "years on 2 cores", "--force"}},
+      {"absurd_end_time", "strip_short.toml", {"simulation.end_time=1e30"}, "simulation.end_time", {"end_time ="},
+       {"times the fill-time estimate", "years on 2 cores", "--force"}},
   };
   return table;
 }
@@ -223,6 +230,27 @@ TEST(BadCommandLine, ExitsTwoAndWritesNothing) {
     EXPECT_FALSE(r.output.empty()) << "lcmsph" << shown << " said nothing";
     EXPECT_FALSE(fs::exists(out)) << "lcmsph" << shown << " created " << out;
   }
+}
+
+// --force turns the refusal of an absurd case into a warning; every shipped example passes check
+// without one.
+TEST(CostRefusal, ForceTurnsTheRefusalIntoAWarning) {
+  const auto r = run_lcmsph({"check", data_path("strip_short.toml"), "--set", "simulation.end_time=1e30", "--force"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--force: running anyway"), std::string::npos) << r.output;
+}
+
+TEST(CostRefusal, NoShippedExampleIsRefused) {
+  int checked = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(LCMSPH_EXAMPLES)) {
+    if (entry.path().extension() != ".toml") continue;
+    const auto r = run_lcmsph({"check", entry.path().string()});
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << entry.path() << "\n" << r.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "output/output_error.hpp"
 #include "output/progress.hpp"
 #include "output/summary_writer.hpp"
 #include "output/timeseries_writer.hpp"
@@ -302,8 +303,10 @@ TEST_F(TimeseriesWriterTest, WritesHeaderThenOneFlushedRowPerAppend) {
   writer.append({0.1, 1.0 / 3.0, std::numeric_limits<double>::quiet_NaN()});
   writer.append({0.2, 0.5, -std::numeric_limits<double>::quiet_NaN()});
 
-  // Read while the writer is still open: each row must already be on disk.
-  const auto lines = read_lines(csv);
+  // Read while the writer is still open: each row must already be in the .partial file, and no
+  // timeseries.csv may exist before the run has ended.
+  EXPECT_FALSE(fs::exists(csv));
+  const auto lines = read_lines(writer.partial_path());
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0], "time_s,filled_fraction,\"gate,1\"");
   EXPECT_EQ(lines[1], "0,0,100000");
@@ -321,7 +324,41 @@ TEST_F(TimeseriesWriterTest, RejectsRowsOfTheWrongSize) {
   EXPECT_THROW(writer.append({1.0}), std::invalid_argument);
   EXPECT_THROW(writer.append({1.0, 2.0, 3.0}), std::invalid_argument);
   EXPECT_NO_THROW(writer.append({1.0, 2.0}));
-  EXPECT_EQ(read_lines(dir_ / "timeseries.csv").size(), 2u);
+  EXPECT_EQ(read_lines(writer.partial_path()).size(), 2u);
+}
+
+TEST_F(TimeseriesWriterTest, FinishRenamesThePartialFileToTheFinalName) {
+  const fs::path csv = dir_ / "timeseries.csv";
+  TimeseriesWriter writer(csv, {"a", "b"});
+  writer.append({1.0, 2.0});
+  writer.finish();
+  EXPECT_FALSE(fs::exists(writer.partial_path()));
+  EXPECT_EQ(read_text(csv), "a,b\n1,2\n");
+}
+
+TEST_F(TimeseriesWriterTest, ResumeDropsTheRowsAfterTheCheckpointAndAppends) {
+  const fs::path csv = dir_ / "timeseries.csv";
+  std::uint64_t at_checkpoint = 0;
+  {
+    TimeseriesWriter writer(csv, {"a", "b"});
+    writer.append({1.0, 2.0});
+    writer.sync();
+    at_checkpoint = writer.bytes_written();
+    writer.append({3.0, 4.0});  // written after the checkpoint, then the run was killed
+  }
+  TimeseriesWriter resumed = TimeseriesWriter::resume(csv, {"a", "b"}, at_checkpoint);
+  EXPECT_EQ(resumed.bytes_written(), at_checkpoint);
+  resumed.append({5.0, 6.0});
+  resumed.finish();
+  EXPECT_EQ(read_text(csv), "a,b\n1,2\n5,6\n");
+}
+
+TEST_F(TimeseriesWriterTest, ResumeRefusesAShorterFileOrAnotherHeader) {
+  const fs::path csv = dir_ / "timeseries.csv";
+  { TimeseriesWriter writer(csv, {"a", "b"}); }
+  EXPECT_THROW(TimeseriesWriter::resume(csv, {"a", "b"}, 1000), OutputError);
+  EXPECT_THROW(TimeseriesWriter::resume(csv, {"a", "c"}, 4), OutputError);
+  EXPECT_THROW(TimeseriesWriter::resume(dir_ / "none.csv", {"a"}, 2), OutputError);
 }
 
 TEST_F(TimeseriesWriterTest, RejectsNoColumnsAndUnwritablePaths) {

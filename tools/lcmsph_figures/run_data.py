@@ -260,6 +260,10 @@ def load_run(path: Path | str) -> RunData:
         raise RunDataError(f"{path} is not a directory")
     notes: list[str] = []
     ts = path / "timeseries.csv"
+    if not ts.is_file() and (path / "timeseries.csv.partial").is_file():
+        # An interrupted (or running, or killed) run: its rows so far.
+        ts = path / "timeseries.csv.partial"
+        notes.append(f"{path}: the run has not ended (timeseries.csv.partial): figures of its first part")
     if not ts.is_file():
         raise RunDataError(f"no timeseries.csv in {path} (not an lcmsph run directory?)")
     columns, series = read_csv_columns(ts, notes)

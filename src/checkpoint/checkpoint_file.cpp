@@ -1,0 +1,141 @@
+#include "checkpoint/checkpoint_file.hpp"
+
+#include <zlib.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+#include "output/atomic_file.hpp"
+#include "output/output_error.hpp"
+
+namespace lcmsph {
+
+namespace {
+
+constexpr char kMagic[8] = {'L', 'C', 'M', 'S', 'P', 'H', 'C', 'K'};
+constexpr std::uint32_t kByteOrderMark = 0x01020304;
+constexpr std::size_t kHeaderSize = sizeof(kMagic) + 4 + 4 + 8 + 4;
+
+std::uint32_t crc32_of(std::string_view bytes) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes a uInt length: feed large payloads in pieces.
+  for (std::size_t offset = 0; offset < bytes.size();) {
+    const std::size_t piece = std::min<std::size_t>(bytes.size() - offset, 1u << 30);
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + offset), static_cast<uInt>(piece));
+    offset += piece;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+template <class T>
+void put(std::string& out, T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+template <class T>
+T get(const std::string& in, std::size_t& at) {
+  T v;
+  std::memcpy(&v, in.data() + at, sizeof(T));
+  at += sizeof(T);
+  return v;
+}
+
+// The step in "step_000001234.ckpt", or -1.
+long long step_of(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  if (name.size() < 11 || name.rfind("step_", 0) != 0 || file.extension() != ".ckpt") return -1;
+  const std::string digits = name.substr(5, name.size() - 10);
+  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return -1;
+  return std::stoll(digits);
+}
+
+}  // namespace
+
+void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload) {
+  std::string bytes;
+  bytes.reserve(kHeaderSize + payload.size());
+  bytes.append(kMagic, sizeof(kMagic));
+  put<std::uint32_t>(bytes, kCheckpointFormatVersion);
+  put<std::uint32_t>(bytes, kByteOrderMark);
+  put<std::uint64_t>(bytes, payload.size());
+  put<std::uint32_t>(bytes, crc32_of(payload));
+  bytes.append(payload);
+  write_file_atomically(file, bytes);
+}
+
+CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
+  CheckpointRead result;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    result.problem = "cannot be opened";
+    return result;
+  }
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
+    result.problem = bytes.size() < kHeaderSize ? fmt::format("torn: {} bytes, shorter than a header", bytes.size())
+                                                : "not an lcmsph checkpoint";
+    return result;
+  }
+  std::size_t at = sizeof(kMagic);
+  const auto version = get<std::uint32_t>(bytes, at);
+  const auto order = get<std::uint32_t>(bytes, at);
+  const auto size = get<std::uint64_t>(bytes, at);
+  const auto crc = get<std::uint32_t>(bytes, at);
+  if (version != kCheckpointFormatVersion) {
+    result.problem = fmt::format("format version {}, this lcmsph reads version {}", version, kCheckpointFormatVersion);
+  } else if (order != kByteOrderMark) {
+    result.problem = "written on a machine of another byte order";
+  } else if (bytes.size() - kHeaderSize != size) {
+    result.problem = fmt::format("torn: {} payload bytes of {}", bytes.size() - kHeaderSize, size);
+  } else if (crc32_of(std::string_view(bytes).substr(kHeaderSize)) != crc) {
+    result.problem = "corrupt: checksum mismatch";
+  } else {
+    result.payload = bytes.substr(kHeaderSize);
+  }
+  return result;
+}
+
+CheckpointDirectory::CheckpointDirectory(std::filesystem::path directory, int keep)
+    : directory_(std::move(directory)), keep_(std::max(keep, 1)) {}
+
+std::filesystem::path CheckpointDirectory::write(long long step, std::string_view payload) const {
+  create_output_directory(directory_);
+  const std::filesystem::path file = directory_ / fmt::format("step_{:09d}.ckpt", step);
+  write_checkpoint_file(file, payload);
+  const std::vector<std::filesystem::path> all = files();
+  for (std::size_t k = static_cast<std::size_t>(keep_); k < all.size(); ++k) {
+    std::error_code ignored;  // an old checkpoint left behind costs disk space, nothing else
+    std::filesystem::remove(all[k], ignored);
+  }
+  return file;
+}
+
+std::vector<std::filesystem::path> CheckpointDirectory::files() const {
+  std::vector<std::pair<long long, std::filesystem::path>> found;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory_, error)) {
+    const long long step = step_of(entry.path());
+    if (step >= 0 && entry.is_regular_file()) found.emplace_back(step, entry.path());
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::filesystem::path> files;
+  for (auto& [step, path] : found) files.push_back(std::move(path));
+  return files;
+}
+
+std::optional<CheckpointDirectory::Found> CheckpointDirectory::newest_sound(std::vector<std::string>& notes) const {
+  for (const std::filesystem::path& file : files()) {
+    CheckpointRead read = read_checkpoint_file(file);
+    if (read.problem.empty()) return Found{file, std::move(read.payload)};
+    notes.push_back(fmt::format("{}: {}; using the previous checkpoint", file.string(), read.problem));
+  }
+  return std::nullopt;
+}
+
+}  // namespace lcmsph

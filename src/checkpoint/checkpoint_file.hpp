@@ -1,0 +1,53 @@
+#pragma once
+// Checkpoint files and the directory that keeps them (OUT_DIR/checkpoints).
+// A file is: "LCMSPHCK", the format version, a byte-order mark, the payload's size and its CRC-32
+// (zlib), then the payload (a StateWriter's bytes). It is written atomically (temporary file, fsync,
+// rename, fsync of the directory), and a reader checks every one of those fields, so a file torn by
+// a kill or a power cut, or corrupted later, is never taken for a good one.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lcmsph {
+
+inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+
+// Throws OutputError if it cannot be written.
+void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload);
+
+struct CheckpointRead {
+  std::string payload;
+  std::string problem;  // empty when the file is sound, else why it cannot be used
+};
+CheckpointRead read_checkpoint_file(const std::filesystem::path& file);
+
+// The checkpoints of one run, named by step (step_000001234.ckpt); the newest `keep` are kept.
+class CheckpointDirectory {
+ public:
+  explicit CheckpointDirectory(std::filesystem::path directory, int keep = 2);
+
+  // Writes the checkpoint of `step`, then removes all but the newest `keep`. Returns its path.
+  std::filesystem::path write(long long step, std::string_view payload) const;
+
+  // The checkpoint files present, newest first.
+  std::vector<std::filesystem::path> files() const;
+
+  struct Found {
+    std::filesystem::path file;
+    std::string payload;
+  };
+  // The newest sound checkpoint; each newer one that is torn or corrupt adds a line to `notes`
+  // ("FILE: why; using the previous one"). None when there is no sound one.
+  std::optional<Found> newest_sound(std::vector<std::string>& notes) const;
+
+  const std::filesystem::path& path() const { return directory_; }
+
+ private:
+  std::filesystem::path directory_;
+  int keep_;
+};
+
+}  // namespace lcmsph

@@ -1,0 +1,152 @@
+#include "output/run_recorder.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "output/atomic_file.hpp"
+
+namespace lcmsph {
+
+namespace {
+
+std::vector<std::string> timeseries_columns(const Case& c) {
+  // filled_fraction_mean: the time average of the filled fraction since the previous row. The gate turns
+  // a whole row of buffer particles into resin at once, every dx / U, so the filled fraction itself is a
+  // staircase about U w t / A; its mean over an output interval of a row period or more is not.
+  std::vector<std::string> columns = {"time_s",        "filled_fraction", "filled_fraction_mean", "front_xmin_m",
+                                      "front_xmax_m",  "front_ymin_m",    "front_ymax_m",
+                                      "max_density_variation"};
+  // Each gate's pressure and, beside it, its resin flow rate (volume per unit depth and time).
+  for (const GateSpec& g : c.gates) {
+    columns.push_back("p_" + g.name + "_Pa");
+    columns.push_back("q_" + g.name + "_m2_s");
+  }
+  for (const char* extra : {"injected_volume_m2", "vented_volume_m2", "resin_particles", "total_particles",
+                            "leaked_particles", "max_speed_m_s", "steps", "injected_mass_kg_m", "resin_mass_kg_m",
+                            "vented_mass_kg_m", "leaked_mass_kg_m", "mass_balance_error"})
+    columns.emplace_back(extra);
+  return columns;
+}
+
+std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fraction, long long steps) {
+  std::vector<double> row = {d.time, d.filled_fraction, mean_fraction, d.front_xmin, d.front_xmax,
+                             d.front_ymin, d.front_ymax, d.max_density_variation};
+  for (std::size_t g = 0; g < d.gate_pressures.size(); ++g) {
+    row.push_back(d.gate_pressures[g]);
+    row.push_back(g < d.gate_flow_rates.size() ? d.gate_flow_rates[g] : std::nan(""));
+  }
+  for (double v : {d.injected_volume, d.vented_volume, static_cast<double>(d.resin_particles),
+                   static_cast<double>(d.total_particles), static_cast<double>(d.leaked_particles), d.max_speed,
+                   static_cast<double>(steps), d.initial_resin_mass + d.injected_mass, d.resin_mass, d.vented_mass,
+                   d.leaked_mass, d.mass_balance_error()})
+    row.push_back(v);
+  return row;
+}
+
+TimeseriesWriter open_series(const Case& c, const std::filesystem::path& dir, StateReader* resume) {
+  const std::filesystem::path csv = dir / "timeseries.csv";
+  if (resume == nullptr) return TimeseriesWriter(csv, timeseries_columns(c));
+  resume->section("recorder");
+  return TimeseriesWriter::resume(csv, timeseries_columns(c), resume->value<std::uint64_t>());
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver, StateReader* resume)
+    : case_(c), dir_(dir), series_(open_series(c, dir, resume)),
+      fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)) {
+  if (c.output.snapshots) {
+    create_output_directory(dir / "particles");
+    pvd_.emplace(dir / "particles.pvd");
+  }
+  max_gate_pressure_.assign(c.gates.size(), -1e300);
+  if (resume != nullptr) load_state(*resume);
+}
+
+void RunRecorder::sample(const FillSolver& solver) {
+  const FlowDiagnostics d = solver.diagnostics();
+  const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
+  fraction_integral_ = integrated_time_ = 0.0;
+  series_.append(timeseries_row(d, mean, solver.steps()));
+  if (d.leaked_particles > leaked_reported_) {
+    fmt::print(stderr, "warning: t = {:.4g} s: {} resin particle(s) found outside the cavity away from any "
+               "opening and removed (the last at x = {:.5g} m, y = {:.5g} m); the walls did not hold there\n",
+               d.time, d.leaked_particles - leaked_reported_, d.last_leak.x, d.last_leak.y);
+    leaked_reported_ = d.leaked_particles;
+  }
+  max_density_variation_ = std::max(max_density_variation_, d.max_density_variation);
+  for (std::size_t g = 0; g < d.gate_pressures.size(); ++g)
+    max_gate_pressure_[g] = std::max(max_gate_pressure_[g], d.gate_pressures[g]);
+  particles_max_ = std::max(particles_max_, d.total_particles);
+}
+
+void RunRecorder::snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name) {
+  if (!pvd_) return;
+  const std::string relative = "particles/" + name + ".vtp";
+  write_vtp(dir_ / relative, particles, time, pressure_datum);
+  pvd_->add(time, relative);
+}
+
+void RunRecorder::snapshot(const FillSolver& solver) {
+  snapshot(solver.particles(), solver.time(), solver.output_pressure_datum(), fmt::format("snapshot_{:05d}", snapshots_++));
+}
+
+void RunRecorder::finish() {
+  fill_map_.write_csv(dir_ / "fill_time.csv");
+  series_.finish();
+}
+
+RunSummary RunRecorder::summary(const FillSolver& solver) const {
+  RunSummary s;
+  s.steps = solver.steps();
+  s.particles_max = particles_max_;
+  s.dt_s = solver.time_step();
+  s.sound_speed_m_s = solver.derived().model.sound_speed;
+  s.max_density_variation = max_density_variation_;
+  for (std::size_t g = 0; g < case_.gates.size(); ++g) s.gates.push_back({case_.gates[g].name, max_gate_pressure_[g]});
+  return s;
+}
+
+void RunRecorder::save_state(StateWriter& out) {
+  series_.sync();
+  out.section("recorder");
+  out.value<std::uint64_t>(series_.bytes_written());
+  out.value(snapshots_);
+  out.value(max_density_variation_);
+  out.values(max_gate_pressure_);
+  out.value(particles_max_);
+  out.value(fraction_integral_);
+  out.value(integrated_time_);
+  out.value(leaked_reported_);
+  fill_map_.save_state(out);
+  out.value<std::uint64_t>(pvd_ ? pvd_->frames().size() : 0);
+  if (pvd_) {
+    for (const auto& [time, file] : pvd_->frames()) {
+      out.value(time);
+      out.text(file);
+    }
+  }
+}
+
+void RunRecorder::load_state(StateReader& in) {  // after open_series read the section and the length
+  in.value(snapshots_);
+  in.value(max_density_variation_);
+  in.values(max_gate_pressure_);
+  if (max_gate_pressure_.size() != case_.gates.size())
+    throw CheckpointError("checkpoint layout: another number of gates than this case's");
+  in.value(particles_max_);
+  in.value(fraction_integral_);
+  in.value(integrated_time_);
+  in.value(leaked_reported_);
+  fill_map_.load_state(in);
+  const auto frames = in.value<std::uint64_t>();
+  std::vector<std::pair<double, std::string>> list;
+  for (std::uint64_t k = 0; k < frames; ++k) {
+    const double time = in.value<double>();
+    list.emplace_back(time, in.text());
+  }
+  if (pvd_) pvd_->restore_frames(std::move(list));
+}
+
+}  // namespace lcmsph

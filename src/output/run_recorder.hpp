@@ -1,0 +1,58 @@
+#pragma once
+// The observers of one run: everything written to the output directory while it goes on (the time
+// series, the fill-time map, snapshots) and the running maxima that go into summary.json. Its state
+// is part of a checkpoint, so that a resumed run writes the same files as an uninterrupted one.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "case/case.hpp"
+#include "checkpoint/state_stream.hpp"
+#include "output/fill_time_map.hpp"
+#include "output/summary_writer.hpp"
+#include "output/timeseries_writer.hpp"
+#include "output/vtp_writer.hpp"
+#include "solvers/fill_solver.hpp"
+
+namespace lcmsph {
+
+class RunRecorder {
+ public:
+  // A new run (creates the files), or, with `resume`, one continued from a checkpoint's recorder
+  // state (reads it from `resume`; the time series is cut back to the checkpoint's rows).
+  RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver, StateReader* resume = nullptr);
+
+  // Called after every step: accumulates the time integral of the filled fraction for the next row.
+  void integrate(double fraction, double dt) {
+    fraction_integral_ += fraction * dt;
+    integrated_time_ += dt;
+  }
+  void sample(const FillSolver& solver);
+  void track_fill(const FillSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
+  void snapshot(const FillSolver& solver);
+  void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name);
+
+  // When the run has ended: fill_time.csv, and timeseries.csv under its final name.
+  void finish();
+  RunSummary summary(const FillSolver& solver) const;
+
+  void save_state(StateWriter& out);  // syncs the time series first: the checkpoint records its length
+
+ private:
+  void load_state(StateReader& in);
+
+  const Case& case_;
+  std::filesystem::path dir_;
+  TimeseriesWriter series_;
+  FillTimeMap fill_map_;
+  std::optional<PvdCollection> pvd_;
+  int snapshots_ = 0;
+  double max_density_variation_ = 0.0;
+  std::vector<double> max_gate_pressure_;
+  std::size_t particles_max_ = 0;
+  double fraction_integral_ = 0.0, integrated_time_ = 0.0;
+  std::size_t leaked_reported_ = 0;
+};
+
+}  // namespace lcmsph
