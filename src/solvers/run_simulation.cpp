@@ -85,6 +85,33 @@ nlohmann::json derived_json(const FillSolver& solver, double wall_s, double part
   };
 }
 
+// A checkpoint's payload starts with the case as run and the thread count.
+void write_checkpoint_header(StateWriter& out, const Case& c) {
+  out.section(kPayloadTag);
+  out.text(c.toml_text);
+  out.value<int>(omp_get_max_threads());
+}
+
+void read_checkpoint_header(StateReader& in, const Case& c) {
+  in.section(kPayloadTag);
+  if (in.text() != c.toml_text) throw CheckpointError("the checkpoint is of another case than case.toml");
+  const int threads = in.value<int>();
+  if (threads != omp_get_max_threads())
+    fmt::print(stderr, "note: the checkpoint was written on {} thread(s), this run has {} (both solvers give the "
+               "same bits on 1 and 2 threads: tests/cli/test_determinism.cpp)\n", threads, omp_get_max_threads());
+}
+
+// summary.json's numbers; the caller adds the status, the message and the fill time.
+RunSummary final_summary(const RunRecorder& recorder, const FillSolver& solver, const LoopState& loop, double wall_s) {
+  RunSummary s = recorder.summary(solver);
+  s.wall_s = wall_s;
+  s.fill_milestones = loop.milestones;
+  s.extra = derived_json(solver, wall_s, loop.particle_steps);
+  s.extra.update(solver.summary_json());
+  s.extra["resumes"] = loop.resumes;
+  return s;
+}
+
 std::string divergence_advice(const Case& c, const FillSolver& solver, const std::string& problem) {
   if (c.simulation.solver == "darcy")
     return fmt::format("{}: the run went unstable; lower darcy.courant (now {:.3g}) or darcy.tolerance, or refine "
@@ -110,13 +137,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   std::optional<StateReader> resume;
   if (options.resume_payload) {
     resume.emplace(*options.resume_payload);
-    resume->section(kPayloadTag);
-    if (resume->text() != c.toml_text) throw CheckpointError("the checkpoint is of another case than case.toml");
-    const int threads = resume->value<int>();
-    if (threads != omp_get_max_threads())
-      fmt::print(stderr, "note: the checkpoint was written on {} thread(s), this run has {} (both solvers give "
-                 "the same bits on 1 and 2 threads: tests/cli/test_determinism.cpp)\n",
-                 threads, omp_get_max_threads());
+    read_checkpoint_header(*resume, c);
     loop.load(*resume);
   }
   RunRecorder recorder(c, dir, solver, resume ? &*resume : nullptr);
@@ -137,9 +158,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   auto last_checkpoint_wall = std::chrono::steady_clock::now();
   auto write_checkpoint = [&] {
     StateWriter out;
-    out.section(kPayloadTag);
-    out.text(c.toml_text);
-    out.value<int>(omp_get_max_threads());
+    write_checkpoint_header(out, c);
     const double wall_before = loop.wall_before;
     loop.wall_before += wall_elapsed();  // what a resume adds its own wall time to
     loop.save(out);
@@ -240,15 +259,10 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   // An interrupted run keeps timeseries.csv.partial for its resume; the others end their files.
   if (status != "interrupted") recorder.finish();
   const double wall_s = loop.wall_before + wall_elapsed();
-  s = recorder.summary(solver);
+  s = final_summary(recorder, solver, loop, wall_s);
   s.fill_time_s = fill_time;
   s.status = status;
   s.message = message;
-  s.wall_s = wall_s;
-  s.fill_milestones = loop.milestones;
-  s.extra = derived_json(solver, wall_s, loop.particle_steps);
-  s.extra.update(solver.summary_json());
-  s.extra["resumes"] = loop.resumes;
   if (status == "interrupted") {
     s.message = fmt::format("stopped by signal {}; continue with: lcmsph run --resume {}", signal_number, dir.string());
     s.extra["checkpoint"] = std::filesystem::relative(last_checkpoint, dir).string();
