@@ -1,6 +1,13 @@
 #include "app/output_directory.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -35,6 +42,17 @@ void remove_run_outputs(const fs::path& dir) {
 }
 
 }  // namespace
+
+DirectoryLock::DirectoryLock(const fs::path& dir) {
+  create_output_directory(dir);
+  fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) throw OutputError(fmt::format("cannot open directory '{}': {}", dir.string(), std::strerror(errno)));
+  held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+}
+
+DirectoryLock::~DirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
 
 bool is_run_output(const fs::path& name) {
   const std::string n = name.string();

@@ -15,6 +15,23 @@ namespace lcmsph::app {
 std::optional<std::string> refuse_output_directory(const std::filesystem::path& dir, const std::string& case_text,
                                                    bool overwrite);
 
+// An exclusive advisory lock (flock) on the output directory for as long as the object lives, so
+// that two runs, or a run and a resume, never write into one directory at once. The directory is
+// created if missing. Throws OutputError when it cannot be created or opened; held() is false when
+// another lcmsph process holds the lock.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::filesystem::path& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_ = -1;
+  bool held_ = false;
+};
+
 // The files and directories a run writes into its output directory.
 bool is_run_output(const std::filesystem::path& name);
 

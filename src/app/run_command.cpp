@@ -79,11 +79,21 @@ int run_command(const RunArguments& args) {
 
   std::optional<Case> c;
   std::optional<Resume> resume;
+  std::optional<DirectoryLock> lock;
   std::filesystem::path out;
   RunOptions options;
+  auto lock_output = [&]() -> bool {
+    lock.emplace(out);
+    if (!lock->held())
+      refuse(fmt::format("{}: another lcmsph run is writing there (it holds the directory's lock)", out.string()));
+    return lock->held();
+  };
   try {
     if (resuming) {
       out = args.resume_dir;
+      if (!std::filesystem::is_directory(out))
+        return refuse(fmt::format("--resume {}: no such directory", out.string()));
+      if (!lock_output()) return 2;
       resume = find_resume(out);
       if (!resume) return 2;
       fmt::print(stderr, "resuming from {}\n", resume->checkpoint.file.string());
@@ -98,6 +108,9 @@ int run_command(const RunArguments& args) {
       bool refused = false;
       costly_case_check(*c, args.case_file, out.string(), args.force, refused);
       if (refused) return 2;
+      if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
+        return refuse(fmt::format("--out {}: exists and is not a directory", out.string()));
+      if (!lock_output()) return 2;
       if (const auto refusal = refuse_output_directory(out, c->toml_text, args.overwrite)) return refuse(*refusal);
     }
     const Case& run_case = resuming ? resume->c : *c;

@@ -83,13 +83,27 @@ TEST(OutputDirectory, ResumeRefusesWhatItCannotContinue) {
   EXPECT_NE(ended.output.find("nothing to resume"), std::string::npos) << ended.output;
   const auto missing = run_lcmsph({"run", "--resume", (tmp.path() / "none").string()});
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.output.find("no case.toml"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("no such directory"), std::string::npos) << missing.output;
   const auto both = run_lcmsph({"run", kCase, "--resume", out.string()});
   EXPECT_EQ(both.exit_code, 2);
   fs::remove(out / "summary.json");  // killed before its end, and before any checkpoint
   const auto none = run_lcmsph({"run", "--resume", out.string()});
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.output.find("no sound checkpoint"), std::string::npos) << none.output;
+}
+
+// Two runs never write into one directory at once: the second is refused while the first holds the
+// directory's lock (here: a whole case 1, stopped by SIGTERM once the second has been refused).
+TEST(OutputDirectory, ASecondRunIntoABusyDirectoryIsRefused) {
+  TempDir tmp;
+  const std::string out = shell_quoted((tmp.path() / "run").string());  // case.toml there: the lock is held
+  const std::string binary = shell_quoted(LCMSPH_BINARY), case_file = shell_quoted(kCase);
+  const auto r = lcmsph_cli_test::run_shell(binary + " run " + case_file + " --out " + out + " >/dev/null 2>&1 & first=$!; "
+                                            "while [ ! -e " + out + "/case.toml ]; do sleep 0.02; done; " + binary + " run " + case_file + " --out " + out +
+                                            "; second=$?; " + binary + " run --resume " + out + "; resume=$?; "
+                                            "kill -TERM $first; wait $first; echo \"second=$second resume=$resume\"");
+  EXPECT_NE(r.output.find("another lcmsph run is writing there"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("second=2 resume=2"), std::string::npos) << r.output;
 }
 
 TEST(OutputDirectory, AnUncreatableDirectoryExitsFour) {
