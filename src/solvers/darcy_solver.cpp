@@ -300,6 +300,7 @@ void DarcySolver::step() {
   std::optional<ScopedPhase> timer(std::in_place, phase_times_, "neighbours");
   NeighbourSearchOptions options;
   options.radius = kernel_.support();
+  options.cell_size = model.spacing;  // the cells of sort_by_lattice_row: the lists come out sorted
   options.group.resize(n);
   options.wants_list.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

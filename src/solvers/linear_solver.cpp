@@ -7,6 +7,8 @@
 #include <omp.h>
 #include <stdexcept>
 
+#include "solvers/zero_fill_cholesky.hpp"
+
 namespace lcmsph {
 
 namespace detail {
@@ -23,10 +25,11 @@ constexpr std::size_t automatic_amg_threshold = 20000;
 // Generous: CG with a good preconditioner needs O(sqrt n) iterations on a 2D Laplacian.
 int max_cg_iterations(Eigen::Index n) { return static_cast<int>(10.0 * std::sqrt(double(n)) + 1000.0); }
 
-// Incomplete Cholesky in the natural (particle) order. Measured on SPH-like Laplacians (~27 nonzeros
-// per row, 5k-125k unknowns): 6x fewer iterations than Jacobi and 1.1-1.8x less time, warm or cold
-// (on a 9-point stencil they tie); AMD ordering takes 1.6x the iterations of natural. Eigen factors the
-// row-major matrix directly (its factor is column-major anyway): converting first gains nothing.
+// Incomplete Cholesky in the natural (particle) order, with zero fill (zero_fill_cholesky.hpp); Eigen's
+// IncompleteCholesky, which shifts its diagonal until its pivots are positive, where IC(0)'s are not.
+// Measured on SPH-like Laplacians (~27 nonzeros per row, 5k-125k unknowns): an incomplete Cholesky
+// needs 6x fewer iterations than Jacobi and 1.1-1.8x less time, warm or cold; AMD ordering takes 1.6x
+// the iterations of natural.
 class EigenCgSolver final : public PressureLinearSolver {
  public:
   explicit EigenCgSolver(double tolerance) : tolerance_(tolerance) {}
@@ -44,7 +47,7 @@ class EigenCgSolver final : public PressureLinearSolver {
     factorize(A, b, x);
     if (x2.size() != A.rows()) x2 = Eigen::VectorXd::Zero(A.rows());
     LinearSolveReport first, second;
-    // The factor is only read by both (IncompleteCholesky::solve is const); each CG has its own state.
+    // The factor is only read by both (its solve is const); each CG has its own state.
 #pragma omp parallel sections num_threads(2)
     {
 #pragma omp section
@@ -70,7 +73,9 @@ class EigenCgSolver final : public PressureLinearSolver {
     if (A.rows() != A.cols() || b.size() != A.rows())
       throw std::invalid_argument("linear solve: A must be square and b the size of A");
     if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
-    factor_.compute(A);
+    zero_fill_.compute(A);
+    use_zero_fill_ = zero_fill_.info() == Eigen::Success;
+    if (!use_zero_fill_) shifted_.compute(A);
     matrix_ = &A;
   }
 
@@ -78,6 +83,11 @@ class EigenCgSolver final : public PressureLinearSolver {
   // recursively updated residual, which can drift just above the tolerance from the true one; a
   // restart from the current x (at most twice) closes that gap. Const, so that two can run at once.
   LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const {
+    return use_zero_fill_ ? iterate(b, x, tolerance, zero_fill_) : iterate(b, x, tolerance, shifted_);
+  }
+
+  template <class Factor>
+  LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, const Factor& factor) const {
     LinearSolveReport report;
     report.method = name();
     const SparseMatrixRM& A = *matrix_;
@@ -87,7 +97,7 @@ class EigenCgSolver final : public PressureLinearSolver {
       report.converged = true;
       return report;
     }
-    if (factor_.info() != Eigen::Success) {  // no positive pivot even after Eigen's diagonal shifts
+    if (factor.info() != Eigen::Success) {  // no positive pivot even after Eigen's diagonal shifts
       report.relative_residual = (b - A * x).norm() / b_norm;
       return report;
     }
@@ -95,7 +105,7 @@ class EigenCgSolver final : public PressureLinearSolver {
     for (int attempt = 0; attempt < 3 && report.iterations < max_iterations; ++attempt) {
       Eigen::Index iterations = max_iterations - report.iterations;
       double error = tolerance;
-      Eigen::internal::conjugate_gradient(A.selfadjointView<Eigen::Lower>(), b, x, factor_, iterations, error);
+      Eigen::internal::conjugate_gradient(A.selfadjointView<Eigen::Lower>(), b, x, factor, iterations, error);
       report.iterations += static_cast<int>(iterations);
       report.relative_residual = (b - A * x).norm() / b_norm;
       if (report.relative_residual <= tolerance || !std::isfinite(report.relative_residual)) break;
@@ -107,9 +117,11 @@ class EigenCgSolver final : public PressureLinearSolver {
   // Lower: the product reads only the lower triangle, sequentially. Lower|Upper would use Eigen's
   // OpenMP row-parallel product instead: no faster on one thread, and 2-60x slower (measured) when the
   // 2 cores are shared with other work, as its threads wait on each other every iteration.
-  using Preconditioner = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+  using ShiftedCholesky = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
   double tolerance_;
-  Preconditioner factor_;                   // the incomplete factor of the last matrix
+  ZeroFillCholesky zero_fill_;              // the incomplete factor of the last matrix,
+  ShiftedCholesky shifted_;                 // or this one where IC(0) broke down
+  bool use_zero_fill_ = true;
   const SparseMatrixRM* matrix_ = nullptr;  // the last matrix (the caller's)
 };
 

@@ -19,21 +19,26 @@ bool list_wanted(const NeighbourSearchOptions& o, std::size_t i) {
   return o.wants_list.empty() || o.wants_list[i] != 0;
 }
 
-// Cells of edge `radius` covering the bounding box; particles sorted by cell (a stable counting sort:
-// ascending indices within a cell), with copies of their coordinates in that order, so that the scan
-// of a cell reads contiguous memory.
+// Cells `reach` of which span the radius (a hair more, so that no pair is more than `reach` cells apart
+// by rounding), numbered from multiples of the cell width from the origin, so that a caller's lattice-row
+// storage order is the cells' order; particles sorted by cell (a stable counting sort: ascending indices
+// within a cell), with copies of their coordinates in that order, so that the scan of a cell reads
+// contiguous memory.
 struct CellGrid {
-  double x0 = 0, y0 = 0, inv_cell = 0;
+  double inv_cell = 0;
+  long reach = 1;      // cells searched either side
+  double ox = 0, oy = 0;  // where cell 0 starts: the origin, or the bounding box's corner far from it
+  long ix0 = 0, iy0 = 0;  // the first cell's index from (ox, oy)
   long nx = 0, ny = 0;
   std::vector<std::uint32_t> cell_start;  // size nx*ny + 1
   std::vector<std::uint32_t> sorted;      // particle indices grouped by cell
   std::vector<double> sorted_x, sorted_y;
 
-  long cell_x(double x) const { return std::clamp(static_cast<long>((x - x0) * inv_cell), 0L, nx - 1); }
-  long cell_y(double y) const { return std::clamp(static_cast<long>((y - y0) * inv_cell), 0L, ny - 1); }
+  long cell_x(double x) const { return std::clamp(static_cast<long>(std::floor((x - ox) * inv_cell)) - ix0, 0L, nx - 1); }
+  long cell_y(double y) const { return std::clamp(static_cast<long>(std::floor((y - oy) * inv_cell)) - iy0, 0L, ny - 1); }
 };
 
-CellGrid build_grid(const std::vector<double>& x, const std::vector<double>& y, double radius) {
+CellGrid build_grid(const std::vector<double>& x, const std::vector<double>& y, double radius, double cell_size) {
   CellGrid g;
   const std::size_t n = x.size();
   double xmin = std::numeric_limits<double>::max(), ymin = xmin;
@@ -42,11 +47,31 @@ CellGrid build_grid(const std::vector<double>& x, const std::vector<double>& y, 
     xmin = std::min(xmin, x[i]); xmax = std::max(xmax, x[i]);
     ymin = std::min(ymin, y[i]); ymax = std::max(ymax, y[i]);
   }
-  g.x0 = xmin;
-  g.y0 = ymin;
-  g.inv_cell = 1.0 / (radius * (1.0 + 1e-9));  // cells a hair wider than the radius: no pair two cells apart by rounding
-  g.nx = std::max(1L, static_cast<long>((xmax - xmin) * g.inv_cell) + 1);
-  g.ny = std::max(1L, static_cast<long>((ymax - ymin) * g.inv_cell) + 1);
+  // reach cells of width w must span the radius: w = cell_size (1 + 1e-9), reach = ceil(radius / w), so
+  // that a support of 3 spacings gives 3 cells of one spacing, aligned with the caller's lattice rows.
+  constexpr long kMaxReach = 8;
+  double width = radius * (1.0 + 1e-9);
+  if (cell_size > 0.0) {
+    width = cell_size * (1.0 + 1e-9);
+    g.reach = std::max(1L, static_cast<long>(std::ceil(radius / width)));
+    if (g.reach > kMaxReach) {
+      g.reach = kMaxReach;
+      width = radius / kMaxReach * (1.0 + 1e-9);
+    }
+  }
+  g.inv_cell = 1.0 / width;
+  // Cells counted from the origin are exact only while the rounding of x * inv_cell stays far below the
+  // 1e-9 margin: within a million cells of it. Farther, they are counted from the bounding box (still
+  // exact; the caller's row order is then merely not the cells' and the lists get sorted).
+  const double extent = std::max({std::abs(xmin), std::abs(xmax), std::abs(ymin), std::abs(ymax)}) * g.inv_cell;
+  if (!(extent < 1e6)) {
+    g.ox = xmin;
+    g.oy = ymin;
+  }
+  g.ix0 = static_cast<long>(std::floor((xmin - g.ox) * g.inv_cell));
+  g.iy0 = static_cast<long>(std::floor((ymin - g.oy) * g.inv_cell));
+  g.nx = static_cast<long>(std::floor((xmax - g.ox) * g.inv_cell)) - g.ix0 + 1;
+  g.ny = static_cast<long>(std::floor((ymax - g.oy) * g.inv_cell)) - g.iy0 + 1;
   const std::size_t ncell = static_cast<std::size_t>(g.nx * g.ny);
   std::vector<std::uint32_t> cell_of(n);
   g.cell_start.assign(ncell + 1, 0);
@@ -77,7 +102,7 @@ NeighbourLists find_neighbours(const std::vector<double>& x, const std::vector<d
   NeighbourLists lists;
   lists.offsets.assign(n + 1, 0);
   if (n == 0) return lists;
-  const CellGrid grid = build_grid(x, y, options.radius);
+  const CellGrid grid = build_grid(x, y, options.radius, options.cell_size);
   const double r2 = options.radius * options.radius;
 
   // One sweep: each thread lists its contiguous block of particles into its own buffer (a static
@@ -95,11 +120,12 @@ NeighbourLists find_neighbours(const std::vector<double>& x, const std::vector<d
       const std::size_t first = mine.size();
       const double xi = x[i], yi = y[i];
       const long cx = grid.cell_x(xi), cy = grid.cell_y(yi);
-      for (long jy = std::max(0L, cy - 1); jy <= std::min(grid.ny - 1, cy + 1); ++jy) {
+      const long r = grid.reach;
+      for (long jy = std::max(0L, cy - r); jy <= std::min(grid.ny - 1, cy + r); ++jy) {
         const std::size_t row = static_cast<std::size_t>(jy * grid.nx);
-        // The three cells of a row are contiguous in the sorted order: one run.
-        const std::uint32_t begin = grid.cell_start[row + static_cast<std::size_t>(std::max(0L, cx - 1))];
-        const std::uint32_t end = grid.cell_start[row + static_cast<std::size_t>(std::min(grid.nx - 1, cx + 1)) + 1];
+        // The 2 reach + 1 cells of a row are contiguous in the sorted order: one run.
+        const std::uint32_t begin = grid.cell_start[row + static_cast<std::size_t>(std::max(0L, cx - r))];
+        const std::uint32_t end = grid.cell_start[row + static_cast<std::size_t>(std::min(grid.nx - 1, cx + r)) + 1];
         for (std::uint32_t k = begin; k < end; ++k) {
           const double dx = xi - grid.sorted_x[k], dy = yi - grid.sorted_y[k];
           if (dx * dx + dy * dy >= r2) continue;
@@ -108,8 +134,10 @@ NeighbourLists find_neighbours(const std::vector<double>& x, const std::vector<d
           mine.push_back(j);
         }
       }
-      // Sorted lists make the pair loops walk memory forwards.
-      std::sort(mine.begin() + static_cast<std::ptrdiff_t>(first), mine.end());
+      // Sorted lists make the pair loops walk memory forwards. Already sorted when the storage is in
+      // the cells' row order (cell_size): checking costs a fraction of sorting.
+      const auto list_begin = mine.begin() + static_cast<std::ptrdiff_t>(first);
+      if (!std::is_sorted(list_begin, mine.end())) std::sort(list_begin, mine.end());
       lists.offsets[i + 1] = static_cast<std::uint32_t>(mine.size() - first);
     }
   }

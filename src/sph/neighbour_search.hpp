@@ -22,6 +22,11 @@ struct NeighbourSearchOptions {
   double radius = 0.0;
   std::vector<std::uint8_t> wants_list;  // empty: everybody wants one
   std::vector<std::uint8_t> group;       // empty: no filtering; else pairs with group[i] == group[j] == 1 are skipped
+  // Cells of about this width (radius / R for a whole R) instead of one radius, aligned to multiples of
+  // it from the origin. A caller whose particles are stored row by row of such cells (floor(y / cell),
+  // then floor(x / cell)) gets lists that come out sorted without sorting them, and fewer candidates
+  // (the (2R + 1)^2 cells hug the support disc closer than 3 x 3 cells of one radius). 0: one radius.
+  double cell_size = 0.0;
 };
 
 NeighbourLists find_neighbours(const std::vector<double>& x, const std::vector<double>& y,

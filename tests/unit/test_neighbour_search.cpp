@@ -188,7 +188,34 @@ TEST(NeighbourSearch, MatchesBruteForceOneUlpFromCellEdges) {
       NeighbourSearchOptions options;
       options.radius = radius;
       expect_same_lists(c, options, radius == 0.1 ? "ulp cases, radius 0.1" : "ulp cases");
+      // Smaller cells (3 and 3 of 2.6 radii per support, and the cap of 8): the same lists.
+      for (double cells : {3.0, 2.6, 40.0}) {
+        options.cell_size = radius / cells;
+        expect_same_lists(c, options, "ulp cases, smaller cells");
+      }
     }
+  }
+}
+
+// Stored row by row of cells of one spacing (what the Darcy solver does each step), with a support of
+// 3 spacings: cells of one spacing give the lists sorted without sorting them, the same as the brute
+// force's, also for points one ulp either side of a row edge.
+TEST(NeighbourSearch, LatticeRowOrderWithCellsOfOneSpacing) {
+  const double spacing = 1e-3, radius = 3.0 * spacing;
+  for (const auto& shift : {std::pair{0.0, 0.0}, std::pair{-0.0371, 0.0123}}) {
+    Cloud c = awkward_cloud(radius, shift.first, shift.second, 11u, true);
+    std::vector<std::size_t> order(c.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto key = [&](std::size_t i) {
+      return std::pair{std::floor(c.y[i] / spacing), std::floor(c.x[i] / spacing)};
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    Cloud sorted;
+    for (std::size_t i : order) sorted.add(c.x[i], c.y[i]);
+    NeighbourSearchOptions options;
+    options.radius = radius;
+    options.cell_size = spacing;
+    expect_same_lists(sorted, options, "lattice row order");
   }
 }
 
