@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <omp.h>
@@ -14,6 +15,22 @@ namespace {
 bool pair_skipped(const NeighbourSearchOptions& o, std::size_t i, std::size_t j) {
   return !o.group.empty() && o.group[i] == 1 && o.group[j] == 1;
 }
+
+// A thread's neighbour indices: room without zero-filling it (a std::vector's resize would memset
+// every call's fresh buffer; measured 5x the search itself).
+struct IndexBuffer {
+  std::unique_ptr<std::uint32_t[]> data;
+  std::size_t capacity = 0;
+
+  void ensure(std::size_t needed, std::size_t used) {
+    if (needed <= capacity) return;
+    const std::size_t grown = std::max(needed, 2 * capacity);
+    std::unique_ptr<std::uint32_t[]> bigger(new std::uint32_t[grown]);
+    std::copy_n(data.get(), used, bigger.get());
+    data = std::move(bigger);
+    capacity = grown;
+  }
+};
 
 bool list_wanted(const NeighbourSearchOptions& o, std::size_t i) {
   return o.wants_list.empty() || o.wants_list[i] != 0;
@@ -107,46 +124,59 @@ NeighbourLists find_neighbours(const std::vector<double>& x, const std::vector<d
 
   // One sweep: each thread lists its contiguous block of particles into its own buffer (a static
   // schedule gives thread t the t-th block), then the buffers are copied into place in thread order.
-  std::vector<std::vector<std::uint32_t>> found;
+  std::vector<IndexBuffer> found;
+  std::vector<std::size_t> found_size;
+  const std::uint8_t* group = options.group.empty() ? nullptr : options.group.data();
 #pragma omp parallel
   {
 #pragma omp single
-    found.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    std::vector<std::uint32_t>& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
-    mine.reserve(n / found.size() * 40 + 64);
+    {
+      found.resize(static_cast<std::size_t>(omp_get_num_threads()));
+      found_size.assign(found.size(), 0);
+    }
+    IndexBuffer& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+    std::size_t used = 0;
+    mine.ensure(n / found.size() * 40 + 64, 0);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (!list_wanted(options, i)) continue;
-      const std::size_t first = mine.size();
+      const std::size_t first = used;
       const double xi = x[i], yi = y[i];
       const long cx = grid.cell_x(xi), cy = grid.cell_y(yi);
       const long r = grid.reach;
+      const bool i_grouped = group != nullptr && group[i] == 1;
       for (long jy = std::max(0L, cy - r); jy <= std::min(grid.ny - 1, cy + r); ++jy) {
         const std::size_t row = static_cast<std::size_t>(jy * grid.nx);
         // The 2 reach + 1 cells of a row are contiguous in the sorted order: one run.
         const std::uint32_t begin = grid.cell_start[row + static_cast<std::size_t>(std::max(0L, cx - r))];
         const std::uint32_t end = grid.cell_start[row + static_cast<std::size_t>(std::min(grid.nx - 1, cx + r)) + 1];
+        mine.ensure(used + (end - begin), used);
+        std::uint32_t* out = mine.data.get();
+        // Every candidate is written and the count advanced only for a neighbour: about half of them
+        // are, so a branch here mispredicts at every other candidate (2.5x slower, measured).
         for (std::uint32_t k = begin; k < end; ++k) {
           const double dx = xi - grid.sorted_x[k], dy = yi - grid.sorted_y[k];
-          if (dx * dx + dy * dy >= r2) continue;
           const std::uint32_t j = grid.sorted[k];
-          if (j == i || pair_skipped(options, i, j)) continue;
-          mine.push_back(j);
+          const bool skipped = i_grouped && group[j] == 1;
+          out[used] = j;
+          used += static_cast<std::size_t>((dx * dx + dy * dy < r2) & (j != i) & !skipped);
         }
       }
       // Sorted lists make the pair loops walk memory forwards. Already sorted when the storage is in
       // the cells' row order (cell_size): checking costs a fraction of sorting.
-      const auto list_begin = mine.begin() + static_cast<std::ptrdiff_t>(first);
-      if (!std::is_sorted(list_begin, mine.end())) std::sort(list_begin, mine.end());
-      lists.offsets[i + 1] = static_cast<std::uint32_t>(mine.size() - first);
+      std::uint32_t* list_begin = mine.data.get() + first;
+      std::uint32_t* list_end = mine.data.get() + used;
+      if (!std::is_sorted(list_begin, list_end)) std::sort(list_begin, list_end);
+      lists.offsets[i + 1] = static_cast<std::uint32_t>(used - first);
     }
+    found_size[static_cast<std::size_t>(omp_get_thread_num())] = used;
   }
   for (std::size_t i = 0; i < n; ++i) lists.offsets[i + 1] += lists.offsets[i];
   lists.indices.resize(lists.offsets[n]);
   std::size_t at = 0;
-  for (const std::vector<std::uint32_t>& block : found) {
-    std::copy(block.begin(), block.end(), lists.indices.begin() + static_cast<std::ptrdiff_t>(at));
-    at += block.size();
+  for (std::size_t t = 0; t < found.size(); ++t) {
+    std::copy_n(found[t].data.get(), found_size[t], lists.indices.begin() + static_cast<std::ptrdiff_t>(at));
+    at += found_size[t];
   }
   return lists;
 }
