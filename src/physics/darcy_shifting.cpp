@@ -28,7 +28,7 @@ double shift_darcy_particles(Particles& P, const NeighbourLists& lists, const Pa
       gx += volume * K.grad_x[k];
       gy += volume * K.grad_y[k];
     }
-    const double speed = std::hypot(P.vx[i], P.vy[i]);
+    const double speed = std::sqrt(P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
     if (at_front && speed > 0.0) {
       const double ux = P.vx[i] / speed, uy = P.vy[i] / speed;
       const double along = gx * ux + gy * uy;

@@ -40,16 +40,17 @@ double darcy_velocities(Particles& P, const NeighbourLists& lists, const PairKer
                         const std::vector<double>& mobility, double porosity, Vec2 rho_g, std::vector<double>& gx,
                         std::vector<double>& gy) {
   corrected_gradients(P, lists, K, P.p, gx, gy);
-  double max_speed = 0.0;
+  double max_speed2 = 0.0;
   const std::size_t n = P.size();
+#pragma omp parallel for schedule(static, 256) reduction(max : max_speed2)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double c = mobility[i] / porosity;
     P.vx[i] = -c * (gx[i] - rho_g.x);
     P.vy[i] = -c * (gy[i] - rho_g.y);
-    max_speed = std::max(max_speed, std::hypot(P.vx[i], P.vy[i]));
+    max_speed2 = std::max(max_speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
   }
-  return max_speed;
+  return std::sqrt(max_speed2);
 }
 
 }  // namespace lcmsph

@@ -200,6 +200,7 @@ void DarcySolver::compute_density_excess() {
   excess = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(roles_.unknowns));
   const double self = kernel_.value(0.0);
   const double full_ghost_mass = derived_.model.rest_density * derived_.model.spacing * derived_.model.spacing;
+#pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double vi = P.m[i] / P.rho[i];
@@ -236,7 +237,7 @@ void DarcySolver::correct_density() {
     if (P.kind[i] != ParticleKind::resin) continue;
     double dx = -mobility_[i] * gradient_x_[i], dy = -mobility_[i] * gradient_y_[i];
     remove_push_into_gates({P.x[i], P.y[i]}, dx, dy);
-    const double len = std::hypot(dx, dy);
+    const double len = std::sqrt(dx * dx + dy * dy);
     if (len > cap) {
       dx *= cap / len;
       dy *= cap / len;
@@ -249,17 +250,19 @@ void DarcySolver::correct_density() {
 // The largest speed of a resin particle at the front (one with an air ghost in its support).
 double DarcySolver::front_speed() const {
   const Particles& P = particles_;
-  double speed = 0.0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  double speed2 = 0.0;
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static, 256) reduction(max : speed2)
+  for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     bool at_front = false;
     for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1] && !at_front; ++k) {
       const std::uint32_t j = lists_.indices[k];
       at_front = P.kind[j] == ParticleKind::air && P.tag[j] != kFillerTag;
     }
-    if (at_front) speed = std::max(speed, std::hypot(P.vx[i], P.vy[i]));
+    if (at_front) speed2 = std::max(speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
   }
-  return speed;
+  return std::sqrt(speed2);
 }
 
 // dt = C h / max(|v|front, |v|max / 2): the front moves at most C h per step, where the free surface
@@ -308,7 +311,8 @@ void DarcySolver::step() {
     options.wants_list[i] = P.kind[i] == ParticleKind::air && P.tag[i] != kFillerTag ? 0 : 1;  // fillers are unknowns
   }
   lists_ = find_neighbours(P.x, P.y, options);
-  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
+#pragma omp parallel
+  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);  // its loop is orphaned: it needs a team
   timer.emplace(phase_times_, "conductances");
   mobility_.assign(n, model.permeability / model.viscosity);
   laplacian_volumes(P, lists_, pair_kernels_, kernel_.value(0.0), lattice_density_, volume_);
