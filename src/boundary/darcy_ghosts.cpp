@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include <omp.h>
+
 namespace lcmsph {
 
 namespace {
@@ -119,21 +121,45 @@ void remove_surface_ghosts(Particles& P) {
 void set_surface_ghost_pressures(Particles& P, const NeighbourLists& lists, const Mold& mold,
                                  const SurfacePressure& s) {
   const std::size_t n = P.size();
-  std::vector<double> best(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> nearest(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != ParticleKind::resin) continue;
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists.indices[k];
-      if (P.kind[j] != ParticleKind::air) continue;
-      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-      const double d2 = dx * dx + dy * dy;
-      if (d2 < best[j]) {
-        best[j] = d2;
-        nearest[j] = static_cast<std::uint32_t>(i);
+  // The nearest resin particle of each ghost (ghosts have no lists: found from the resin's), the first
+  // in storage order among equally near ones. Each thread searches its block of resin into its own
+  // arrays; blocks ascend with the thread number, so a later block wins only when strictly nearer.
+  std::vector<std::vector<double>> best_of;
+  std::vector<std::vector<std::uint32_t>> nearest_of;
+#pragma omp parallel
+  {
+#pragma omp single
+    {
+      best_of.assign(static_cast<std::size_t>(omp_get_num_threads()), std::vector<double>());
+      nearest_of.assign(best_of.size(), std::vector<std::uint32_t>());
+    }
+    std::vector<double>& best = best_of[static_cast<std::size_t>(omp_get_thread_num())];
+    std::vector<std::uint32_t>& nearest = nearest_of[static_cast<std::size_t>(omp_get_thread_num())];
+    best.assign(n, std::numeric_limits<double>::infinity());
+    nearest.assign(n, 0);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P.kind[i] != ParticleKind::resin) continue;
+      for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+        const std::uint32_t j = lists.indices[k];
+        if (P.kind[j] != ParticleKind::air) continue;
+        const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < best[j]) {
+          best[j] = d2;
+          nearest[j] = static_cast<std::uint32_t>(i);
+        }
       }
     }
   }
+  std::vector<double>& best = best_of[0];
+  std::vector<std::uint32_t>& nearest = nearest_of[0];
+  for (std::size_t t = 1; t < best_of.size(); ++t)
+    for (std::size_t a = 0; a < n; ++a)
+      if (best_of[t][a] < best[a]) {
+        best[a] = best_of[t][a];
+        nearest[a] = nearest_of[t][a];
+      }
   for (std::size_t a = 0; a < n; ++a) {
     if (P.kind[a] != ParticleKind::air) continue;
     if (!std::isfinite(best[a])) {  // no resin within reach: it takes no part in the solve
