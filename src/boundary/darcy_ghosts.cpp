@@ -1,6 +1,7 @@
 #include "boundary/darcy_ghosts.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -65,53 +66,78 @@ bool next_to_empty(const AirLattice& air, const std::vector<std::uint8_t>& gap, 
 }
 }  // namespace
 
+// The resin particles are scanned on all threads; a node becomes a ghost once, claimed by whichever
+// particle reaches it first (an atomic exchange of its stamp), and its ghost depends on the node alone.
+// The ghosts are appended in node order, so that the particles are the same whatever the threads did.
 std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mold& mold, double radius,
                                   double rest_density, std::vector<std::uint8_t>& stamp) {
   const long nx = air.nx(), ny = air.ny();
   stamp.assign(static_cast<std::size_t>(nx * ny), 0);
   const double r2 = radius * radius, dx = air.spacing(), cell = dx * dx;
   const std::size_t n = P.size();
-  std::size_t added = 0;
   const auto support_nodes = static_cast<std::size_t>(std::numbers::pi * r2 / cell);
   const std::vector<std::uint8_t> gap = enclosed_gaps(air, support_nodes);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != ParticleKind::resin) continue;
-    const Vec2 x{P.x[i], P.y[i]};
-    long i0, i1, j0, j1;
-    air.node_range(x, radius, i0, i1, j0, j1);
-    for (long j = j0; j <= j1; ++j) {
-      for (long k = i0; k <= i1; ++k) {
-        std::uint8_t& seen = stamp[static_cast<std::size_t>(j * nx + k)];
-        if (seen) continue;
-        const Vec2 node = air.node(k, j);
-        const Vec2 d = node - x;
-        if (d.x * d.x + d.y * d.y >= r2) continue;
-        seen = 1;
-        const double air_volume = air.air_volume(k, j);
-        const double behind_vent = air.ambient_volume(k, j) - air_volume;
-        // The cloud-in-cell occupancy of resin in the bulk scatters by some per cent round 1 (the
-        // particles are not on the nodes): only a node that is mostly air is air. Its ghost weight
-        // tapers from half air to full air, so that a front passing a node does not switch it.
-        const double weight = std::clamp((air_volume / cell - kAirThreshold) / (1.0 - kAirThreshold), 0.0, 1.0);
-        if (weight > 0.0) {
-          // A thin spot with no empty node next to it is a gap in the resin that a stretched particle
-          // lattice has opened, not air: it becomes a filler node (tag -2), an unknown of the pressure
-          // solve like resin, so the preform there conducts and no sink at p_c sits inside the resin.
-          const bool filler = gap[static_cast<std::size_t>(j * nx + k)] || (air_volume < kEmpty * cell && !next_to_empty(air, gap, k, j));
-          // A filler completes the medium: it carries the node's whole air volume.
-          P.push_back(node.x, node.y, 0.0, 0.0, rest_density, rest_density * (filler ? air_volume : weight * cell),
-                      ParticleKind::air, filler ? kFillerTag : -1);
-          ++added;
-        } else if (behind_vent > 1e-3 * cell) {
-          const int vent = mold.vent_region(node, 1e300);
-          if (vent < 0) continue;
-          P.push_back(node.x, node.y, 0.0, 0.0, rest_density, rest_density * cell, ParticleKind::air, vent);
-          ++added;
+  struct Ghost {
+    long node;
+    double mass;
+    std::int32_t tag;
+  };
+  std::vector<std::vector<Ghost>> found;
+#pragma omp parallel
+  {
+#pragma omp single
+    found.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<Ghost>& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
+    // One block per thread: the blocks share only the nodes along their border.
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P.kind[i] != ParticleKind::resin) continue;
+      const Vec2 x{P.x[i], P.y[i]};
+      long i0, i1, j0, j1;
+      air.node_range(x, radius, i0, i1, j0, j1);
+      for (long j = j0; j <= j1; ++j) {
+        for (long k = i0; k <= i1; ++k) {
+          const long node_index = j * nx + k;
+          std::atomic_ref<std::uint8_t> seen(stamp[static_cast<std::size_t>(node_index)]);
+          if (seen.load(std::memory_order_relaxed) != 0) continue;
+          const Vec2 node = air.node(k, j);
+          const Vec2 d = node - x;
+          if (d.x * d.x + d.y * d.y >= r2) continue;
+          const double air_volume = air.air_volume(k, j);
+          // The cloud-in-cell occupancy of resin in the bulk scatters by some per cent round 1 (the
+          // particles are not on the nodes): only a node that is mostly air is air. Its ghost weight
+          // tapers from half air to full air, so that a front passing a node does not switch it.
+          const double weight = std::clamp((air_volume / cell - kAirThreshold) / (1.0 - kAirThreshold), 0.0, 1.0);
+          const bool ambient = air.ambient_volume(k, j) - air_volume > 1e-3 * cell;
+          if (weight == 0.0 && !ambient) {  // resin: no ghost; a plain store (no claim) marks it done
+            seen.store(1, std::memory_order_relaxed);
+            continue;
+          }
+          if (seen.exchange(1, std::memory_order_relaxed) != 0) continue;  // another thread's
+          if (weight > 0.0) {
+            // A thin spot with no empty node next to it is a gap in the resin that a stretched particle
+            // lattice has opened, not air: it becomes a filler node (tag -2), an unknown of the pressure
+            // solve like resin, so the preform there conducts and no sink at p_c sits inside the resin.
+            // A filler completes the medium: it carries the node's whole air volume.
+            const bool filler = gap[static_cast<std::size_t>(node_index)] ||
+                                (air_volume < kEmpty * cell && !next_to_empty(air, gap, k, j));
+            mine.push_back({node_index, rest_density * (filler ? air_volume : weight * cell), filler ? kFillerTag : -1});
+          } else {
+            const int vent = mold.vent_region(node, 1e300);
+            if (vent >= 0) mine.push_back({node_index, rest_density * cell, vent});
+          }
         }
       }
     }
   }
-  return added;
+  std::vector<Ghost> ghosts;
+  for (const std::vector<Ghost>& part : found) ghosts.insert(ghosts.end(), part.begin(), part.end());
+  std::sort(ghosts.begin(), ghosts.end(), [](const Ghost& a, const Ghost& b) { return a.node < b.node; });
+  for (const Ghost& g : ghosts) {
+    const Vec2 node = air.node(g.node % nx, g.node / nx);
+    P.push_back(node.x, node.y, 0.0, 0.0, rest_density, g.mass, ParticleKind::air, g.tag);
+  }
+  return ghosts.size();
 }
 
 void remove_surface_ghosts(Particles& P) {

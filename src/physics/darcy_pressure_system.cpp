@@ -167,11 +167,13 @@ void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, c
   A.resizeNonZeros(static_cast<Eigen::Index>(nonzeros));
   int* outer = A.outerIndexPtr();
   outer[0] = 0;
+  for (std::size_t u = 0; u < m; ++u) outer[u + 1] = outer[u] + used[u];
+  int* inner = A.innerIndexPtr();
+  double* value = A.valuePtr();
+#pragma omp parallel for schedule(static, 512)
   for (std::size_t u = 0; u < m; ++u) {
-    const int at = outer[u];
-    std::copy_n(columns.data() + room[u], used[u], A.innerIndexPtr() + at);
-    std::copy_n(values.data() + room[u], used[u], A.valuePtr() + at);
-    outer[u + 1] = at + used[u];
+    std::copy_n(columns.data() + room[u], used[u], inner + outer[u]);
+    std::copy_n(values.data() + room[u], used[u], value + outer[u]);
   }
 }
 

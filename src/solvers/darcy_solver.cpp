@@ -134,10 +134,16 @@ void DarcySolver::solve_pressure(bool with_density_correction) {
   const ModelParameters& model = derived_.model;
   const Vec2 rho_g = model.rest_density * model.gravity;
   {
-    ScopedPhase timer(phase_times_, "assembly");
+    ScopedPhase timer(phase_times_, "ghost_pressures");
     SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
     set_surface_ghost_pressures(P, lists_, mold_, surface);
+  }
+  {
+    ScopedPhase timer(phase_times_, "roles");
     assign_roles();
+  }
+  {
+    ScopedPhase timer(phase_times_, "assembly");
     assemble_pressure_system(P, lists_, conductance_, roles_, rho_g, matrix_, rhs_);
   }
   ScopedPhase timer(phase_times_, "pressure_solve");
