@@ -2,8 +2,8 @@
 // checked against exact products and factorisations, and the CG's fall-back where it breaks down.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/LU>
 #include <Eigen/SparseCholesky>
 
 #include <random>
@@ -109,7 +109,9 @@ TEST(ZeroFillCholesky, ReproducesTheMatrixOnItsPattern) {
 TEST(ZeroFillCholesky, ReportsBreakdownAndTheSolverFallsBack) {
   const SparseMatrixRM A = from_triplets(4, {{0, 0, 3}, {0, 1, -2}, {0, 3, 2}, {1, 0, -2}, {1, 1, 3}, {1, 2, -2},
                                              {2, 1, -2}, {2, 2, 3}, {2, 3, -2}, {3, 0, 2}, {3, 2, -2}, {3, 3, 3}});
-  ASSERT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(A)).eigenvalues().minCoeff(), 0.0);
+  // SPD: its exact Cholesky factorisation exists.
+  const Eigen::SparseMatrix<double> Acol = A;
+  ASSERT_EQ(Eigen::SimplicialLLT<Eigen::SparseMatrix<double>>(Acol).info(), Eigen::Success);
   ZeroFillCholesky f;
   f.compute(A);
   EXPECT_EQ(f.info(), Eigen::NumericalIssue);
