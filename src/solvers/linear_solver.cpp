@@ -74,8 +74,7 @@ class EigenCgSolver final : public PressureLinearSolver {
       throw std::invalid_argument("linear solve: A must be square and b the size of A");
     if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
     zero_fill_.compute(A);
-    use_zero_fill_ = zero_fill_.info() == Eigen::Success;
-    if (!use_zero_fill_) shifted_.compute(A);
+    if (zero_fill_.info() != Eigen::Success) shifted_.compute(A);
     matrix_ = &A;
   }
 
@@ -83,7 +82,8 @@ class EigenCgSolver final : public PressureLinearSolver {
   // recursively updated residual, which can drift just above the tolerance from the true one; a
   // restart from the current x (at most twice) closes that gap. Const, so that two can run at once.
   LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const {
-    return use_zero_fill_ ? iterate(b, x, tolerance, zero_fill_) : iterate(b, x, tolerance, shifted_);
+    return zero_fill_.info() == Eigen::Success ? iterate(b, x, tolerance, zero_fill_)
+                                               : iterate(b, x, tolerance, shifted_);
   }
 
   template <class Factor>
@@ -121,7 +121,6 @@ class EigenCgSolver final : public PressureLinearSolver {
   double tolerance_;
   ZeroFillCholesky zero_fill_;              // the incomplete factor of the last matrix,
   ShiftedCholesky shifted_;                 // or this one where IC(0) broke down
-  bool use_zero_fill_ = true;
   const SparseMatrixRM* matrix_ = nullptr;  // the last matrix (the caller's)
 };
 

@@ -25,7 +25,7 @@ struct IndexBuffer {
   void ensure(std::size_t needed, std::size_t used) {
     if (needed <= capacity) return;
     const std::size_t grown = std::max(needed, 2 * capacity);
-    std::unique_ptr<std::uint32_t[]> bigger(new std::uint32_t[grown]);
+    std::unique_ptr<std::uint32_t[]> bigger = std::make_unique_for_overwrite<std::uint32_t[]>(grown);
     std::copy_n(data.get(), used, bigger.get());
     data = std::move(bigger);
     capacity = grown;
