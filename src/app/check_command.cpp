@@ -53,6 +53,22 @@ void print_gates(const Case& c) {
   }
 }
 
+// The preform and each zone: porosity and permeability (principal values and angle when anisotropic).
+void print_preform(const Case& c) {
+  const auto describe = [](const PreformProperties& p) {
+    const std::string k = p.isotropic() ? fmt::format("K = {:.4g} m^2", p.permeability)
+                                        : fmt::format("K1 = {:.4g} m^2 at {:.4g} deg, K2 = {:.4g} m^2 (K1/K2 = {:.3g})",
+                                                      p.permeability, p.angle_deg, p.permeability_2,
+                                                      p.permeability / p.permeability_2);
+    return fmt::format("eps = {:.4g}, {}", p.porosity, k);
+  };
+  fmt::print("  preform            {}\n", describe(c.preform));
+  for (const ZoneSpec& z : c.zones)
+    fmt::print("  {:<19}{} ({} points{})\n", fmt::format("zone '{}'", z.name), describe(z.preform), z.outline.points.size(),
+               z.holes.empty() ? std::string() : fmt::format(", {} hole(s)", z.holes.size()));
+  if (!c.zones.empty()) fmt::print("  {:<19}where zones overlap the later one wins\n", "");
+}
+
 }  // namespace
 
 int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force) {
@@ -72,6 +88,7 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("  solver             {}\n", darcy ? "darcy (Darcy projection: one pressure solve per step)"
                                               : "wcsph (weakly compressible SPH)");
   print_gates(*c);
+  print_preform(*c);
   fmt::print("  particles          {} wall, {} gate buffer, about {:.0f} resin when full ({} in all)\n", walls, inlet,
              resin_full, walls + inlet + static_cast<std::size_t>(resin_full));
   fmt::print("  spacing dx         {:.4g} m; smoothing length h = {:.4g} m ({:.3g} dx), support {:.4g} m\n", m.spacing,

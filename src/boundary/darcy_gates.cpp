@@ -17,10 +17,11 @@ int circle_layers(double radius, double dx, int layers) {
 }  // namespace
 
 DarcyGates::DarcyGates(const std::vector<Opening>& gates, const std::vector<GateSpec>& specs,
-                       const Lattice& lattice, int layers, double mobility, double porosity,
+                       const Lattice& lattice, int layers, const std::vector<GatePreform>& preform,
                        double capillary_pressure)
-    : gates_(gates), specs_(specs), dx_(lattice.spacing) {
+    : gates_(gates), specs_(specs), preform_(preform), dx_(lattice.spacing) {
   for (std::size_t g = 0; g < gates_.size(); ++g) {
+    const double porosity = preform_[g].porosity, mobility = preform_[g].mobility;
     const Opening& o = gates_[g];
     const GateSpec& spec = specs_[g];
     std::vector<GateColumn> cols;
@@ -147,7 +148,7 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
     P.y[i] += jitter * tangent.y;
     ++c.converted;
     P.kind[i] = ParticleKind::resin;
-    P.m[i] = rest_density * area;
+    P.m[i] = rest_density * area * preform_[c.gate].mass_scale;
     P.tag[i] = static_cast<std::int32_t>(c.gate);
     const Vec2 back = x - (layers_[c.gate] * dx_) * c.normal;  // on the column's line (x before the offset)
     P.push_back(back.x, back.y, P.vx[i], P.vy[i], rest_density, rest_density * buffer_area(k, back),
@@ -159,7 +160,7 @@ DarcyConversion DarcyGates::convert_and_refill(Particles& P, double rest_density
   return converted;
 }
 
-void DarcyGates::update_velocities(double porosity) {
+void DarcyGates::update_velocities() {
   // The gate's mean flux per width moves all its columns: a single column's flux jumps when a buffer
   // row crosses the gate line next to a resin particle, and its buffer would jump with it.
   const std::vector<double> flux = gate_flow_rates();
@@ -168,7 +169,7 @@ void DarcyGates::update_velocities(double porosity) {
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     if (!pressure_driven(k)) continue;
     GateColumn& c = columns_[k];
-    c.velocity = std::max(flux[c.gate], 0.0) / (porosity * width[c.gate]);
+    c.velocity = std::max(flux[c.gate], 0.0) / (preform_[c.gate].porosity * width[c.gate]);
   }
 }
 

@@ -43,10 +43,19 @@ struct DarcyConversion {
 
 class DarcyGates {
  public:
-  // `mobility` K / mu and `porosity` eps set the initial flux estimate of pressure gates (a front one
-  // spacing from the gate); `pressure_scale` is P - p_c of that estimate, per gate.
+  // The preform at each gate: its porosity eps (the flux of a velocity gate is eps U w, a buffer moves
+  // at flux / (eps w)) and its mobility K / mu normal to the gate (the initial flux estimate of pressure
+  // gates, a front one spacing from the gate). The resin a gate converts carries the mass
+  // rest_density * area * eps_gate / eps_bulk, so that the solver's rest density rho0 eps / eps_bulk of
+  // resin in a region of porosity eps gives it the mixture area it fills (the solver's convention: m / rho
+  // is the area of mold a particle fills, and with one preform nothing is scaled).
+  struct GatePreform {
+    double porosity = 0.0;
+    double mobility = 0.0;
+    double mass_scale = 1.0;  // eps_gate / eps_bulk
+  };
   DarcyGates(const std::vector<Opening>& gates, const std::vector<GateSpec>& specs, const Lattice& lattice,
-             int layers, double mobility, double porosity, double capillary_pressure);
+             int layers, const std::vector<GatePreform>& preform, double capillary_pressure);
 
   // Buffer particles (kind inlet, tag = column). Pressure-driven gates start with their first row
   // already inside (it becomes resin at once): their flux needs resin to act on.
@@ -79,7 +88,7 @@ class DarcyGates {
   std::vector<double> gate_pressures() const;   // width-weighted mean of the columns' pressures
   std::vector<double> gate_flow_rates() const;  // sum of the columns' fluxes
   // Sets each pressure column's buffer velocity from its gate's mean flux per width (never backwards).
-  void update_velocities(double porosity);
+  void update_velocities();
   double max_velocity() const;
 
  private:
@@ -89,6 +98,7 @@ class DarcyGates {
   std::vector<GateSpec> specs_;
   std::vector<GateColumn> columns_;
   std::vector<int> layers_;  // per gate (a small hole holds fewer rings)
+  std::vector<GatePreform> preform_;  // per gate
   double dx_;
 };
 

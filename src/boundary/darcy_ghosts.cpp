@@ -193,7 +193,9 @@ void set_surface_ghost_pressures(Particles& P, const NeighbourLists& lists, cons
       continue;
     }
     const std::size_t r = nearest[a];
-    const Vec2 grad{s.rho_g.x - s.darcy_coefficient * P.vx[r], s.rho_g.y - s.darcy_coefficient * P.vy[r]};
+    const Vec2 grad = s.resistance != nullptr
+                          ? s.rho_g - (*s.resistance)[r] * Vec2{P.vx[r], P.vy[r]}
+                          : Vec2{s.rho_g.x - s.darcy_coefficient * P.vx[r], s.rho_g.y - s.darcy_coefficient * P.vy[r]};
     const Vec2 offset{P.x[a] - P.x[r], P.y[a] - P.y[r]};
     if (P.tag[a] == kFillerTag) {  // an unknown: the resin's field continued is its first guess
       P.p[a] = P.p[r] + dot(grad, offset);

@@ -14,6 +14,7 @@
 
 #include "boundary/air_lattice.hpp"
 #include "geometry/mold.hpp"
+#include "physics/permeability_tensor.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/particles.hpp"
 
@@ -35,6 +36,8 @@ struct SurfacePressure {
   double spacing = 0.0;             // dx: the front lies dx/2 ahead of the centres of its particles
   double darcy_coefficient = 0.0;   // eps mu / K: grad p = rho g - (eps mu / K) v
   Vec2 rho_g{0.0, 0.0};             // rho0 g
+  // Per particle eps mu K^-1 (zoned or anisotropic preforms), in place of darcy_coefficient; may be null.
+  const std::vector<Tensor2>* resistance = nullptr;
 };
 
 // Sets every ghost's pressure from its nearest resin particle r (through the neighbour lists):

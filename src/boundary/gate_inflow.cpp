@@ -60,9 +60,11 @@ void GateInflow::update_buffer(Particles& P, const NeighbourLists& lists, const 
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::inlet) continue;
-    const ExtrapolatedState s = extrapolate_from_fluid(P, lists, K, i, model.gravity, D, false);
+    const ExtrapolatedState s = extrapolate_from_fluid(P, lists, K, i, model.gravity, D, false, nullptr,
+                                                        F.porous() ? &F : nullptr);
     P.p[i] = s.pressure;
     P.rho[i] = density_from_pressure(s.pressure, model.rest_density, model.sound_speed);
+    if (F.porous()) P.rho[i] *= F.porosity_scale[i];
     P.m[i] = P.rho[i] * particle_volume(static_cast<std::size_t>(P.tag[i]));
     F.visc_vx[i] = P.vx[i];
     F.visc_vy[i] = P.vy[i];
@@ -70,7 +72,7 @@ void GateInflow::update_buffer(Particles& P, const NeighbourLists& lists, const 
 }
 
 std::vector<double> GateInflow::gate_pressures(const Particles& P, const Kernel& kernel,
-                                               const ModelParameters& model) const {
+                                               const ModelParameters& model, const FlowFields* porous) const {
   std::vector<double> result;
   const double D = model.darcy_coefficient();
   const double support = kernel.support();
@@ -85,8 +87,14 @@ std::vector<double> GateInflow::gate_pressures(const Particles& P, const Kernel&
         if (std::abs(r.x) >= support || std::abs(r.y) >= support) continue;
         const double w = kernel.weight(norm(r));
         if (w == 0.0) continue;
-        const double gx = P.rho[f] * model.gravity.x - D * P.vx[f];
-        const double gy = P.rho[f] * model.gravity.y - D * P.vy[f];
+        double gx = P.rho[f] * model.gravity.x - D * P.vx[f];
+        double gy = P.rho[f] * model.gravity.y - D * P.vy[f];
+        if (porous != nullptr) {
+          const Tensor2& R = porous->resistance[f];
+          const double rho = P.rho[f] / porous->porosity_scale[f];
+          gx = rho * model.gravity.x - (R.xx * P.vx[f] + R.xy * P.vy[f]);
+          gy = rho * model.gravity.y - (R.xy * P.vx[f] + R.yy * P.vy[f]);
+        }
         sum_p += w * (P.p[f] + gx * r.x + gy * r.y);
         sum_w += w;
       }

@@ -47,8 +47,9 @@ class GateInflow {
   void update_buffer(Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                      const ModelParameters& model, FlowFields& fields) const;
   // Mean resin pressure over each gate segment, extrapolated to the gate line (reported gate pressure).
+  // `porous`: the per-particle preform of a zoned case (FlowFields::porous()), or nullptr.
   std::vector<double> gate_pressures(const Particles& particles, const Kernel& kernel,
-                                     const ModelParameters& model) const;
+                                     const ModelParameters& model, const FlowFields* porous = nullptr) const;
 
   const std::vector<GateBuffer>& gates() const { return gates_; }
   double volume_rate() const;  // sum over gates of U w: the rate at which the wetted area grows

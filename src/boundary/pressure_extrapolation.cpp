@@ -6,7 +6,7 @@ namespace lcmsph {
 
 ExtrapolatedState extrapolate_from_fluid(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
                                          std::size_t t, Vec2 g, double D, bool include_inlet,
-                                         const Vec2* wall_normal) {
+                                         const Vec2* wall_normal, const FlowFields* porous) {
   ExtrapolatedState s;
   double sum_p = 0.0, sum_vx = 0.0, sum_vy = 0.0;
   for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k) {
@@ -22,8 +22,16 @@ ExtrapolatedState extrapolate_from_fluid(const Particles& P, const NeighbourList
       vx -= vn * wall_normal->x;
       vy -= vn * wall_normal->y;
     }
-    const double gradient_x = P.rho[f] * g.x - D * vx;
-    const double gradient_y = P.rho[f] * g.y - D * vy;
+    double gradient_x, gradient_y;
+    if (porous != nullptr) {
+      const Tensor2& R = porous->resistance[f];
+      const double rho = P.rho[f] / porous->porosity_scale[f];
+      gradient_x = rho * g.x - (R.xx * vx + R.xy * vy);
+      gradient_y = rho * g.y - (R.xy * vx + R.yy * vy);
+    } else {
+      gradient_x = P.rho[f] * g.x - D * vx;
+      gradient_y = P.rho[f] * g.y - D * vy;
+    }
     sum_p += w * (P.p[f] + gradient_x * rx + gradient_y * ry);
     sum_vx += w * P.vx[f];
     sum_vy += w * P.vy[f];

@@ -8,6 +8,7 @@
 // pressure gradient of the resin, which a plain Shepard average would flatten next to the front. The
 // gate buffer takes all of v, so that the first resin layer feels the Darcy gradient it needs
 // (numerics.md, "Inflow that worked"). Weights are W clipped at zero.
+#include "physics/flow_fields.hpp"
 #include "physics/model_parameters.hpp"
 #include "sph/pair_kernels.hpp"
 
@@ -20,9 +21,11 @@ struct ExtrapolatedState {
 };
 
 // `include_inlet`: take gate buffer particles as fluid too (walls next to a gate see them).
+// `porous`: fields with the per-particle porosity scale and resistance of a zoned preform (then
+// rho_f / s_f g - R_f v is the gradient), or nullptr (rho_f g - D v).
 ExtrapolatedState extrapolate_from_fluid(const Particles& particles, const NeighbourLists& lists,
                                          const PairKernels& kernels, std::size_t target, Vec2 gravity,
                                          double darcy_coefficient, bool include_inlet,
-                                         const Vec2* wall_normal = nullptr);
+                                         const Vec2* wall_normal = nullptr, const FlowFields* porous = nullptr);
 
 }  // namespace lcmsph

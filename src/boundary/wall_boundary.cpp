@@ -12,20 +12,22 @@ void update_wall_particles(Particles& P, const NeighbourLists& lists, const Pair
 #pragma omp for schedule(static, 256)
   for (std::size_t w = 0; w < n; ++w) {
     if (P.kind[w] != ParticleKind::wall) continue;
+    const double s = F.porous() ? F.porosity_scale[w] : 1.0;
     if (lists.count(w) == 0) {  // far from any resin: inert
       P.p[w] = 0.0;
-      P.rho[w] = model.rest_density;
-      P.m[w] = model.rest_density * volume;
+      P.rho[w] = s * model.rest_density;
+      P.m[w] = P.rho[w] * volume;
       F.visc_vx[w] = F.visc_vy[w] = 0.0;
       continue;
     }
-    const ExtrapolatedState s = extrapolate_from_fluid(P, lists, K, w, model.gravity, model.darcy_coefficient(),
-                                                        true, &normals[w]);
-    P.p[w] = s.pressure;
-    P.rho[w] = density_from_pressure(s.pressure, model.rest_density, model.sound_speed);
+    const ExtrapolatedState e = extrapolate_from_fluid(P, lists, K, w, model.gravity, model.darcy_coefficient(),
+                                                        true, &normals[w], F.porous() ? &F : nullptr);
+    P.p[w] = e.pressure;
+    P.rho[w] = density_from_pressure(e.pressure, model.rest_density, model.sound_speed);
+    if (F.porous()) P.rho[w] *= s;
     P.m[w] = P.rho[w] * volume;
-    F.visc_vx[w] = -s.vx;  // 2 * 0 - v~
-    F.visc_vy[w] = -s.vy;
+    F.visc_vx[w] = -e.vx;  // 2 * 0 - v~
+    F.visc_vy[w] = -e.vy;
   }
 }
 

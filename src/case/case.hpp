@@ -14,6 +14,10 @@ enum class DarcyForm { local, smoothed };          // local: -eps mu v_i/(K rho_
 enum class ViscosityForm { strain_rate, off };     // strain_rate: eq. (10) 2nd term with eq. (12)
 enum class CapillaryMode { off, automatic, fixed };  // automatic: eqs. (3)-(4)
 
+struct Polygon {
+  std::vector<Vec2> points;                // closed implicitly, either orientation
+};
+
 struct SimulationSettings {
   std::string solver = "wcsph";
   int dimension = 2;               // only 2 for now; the key exists so 3D cases can be added
@@ -30,10 +34,24 @@ struct ResinProperties {
   double contact_angle_deg = 0.0;  // degrees
 };
 
+// A preform's permeability tensor by its principal values: K1 along the direction at `angle_deg` to the
+// x axis, K2 across it (a fabric's warp and weft, or a draped ply's fibre direction).
 struct PreformProperties {
   double porosity = 0.0;           // (0, 1]
-  double permeability = 0.0;       // m^2, isotropic (a tensor form can be added later)
+  double permeability = 0.0;       // K1, m^2
+  double permeability_2 = 0.0;     // K2, m^2 (= K1: isotropic)
+  double angle_deg = 0.0;          // direction of K1, degrees counter-clockwise from x
   double forchheimer = 0.0;        // F_iner of eq. (2), dimensionless; 0 switches the term off
+  bool isotropic() const { return permeability_2 == permeability; }
+};
+
+// A region of the mold with its own preform (a denser patch, a ply drop, a race-tracking channel along
+// an edge): a polygon less its holes. Zones may overlap; where they do, the later one in the file wins.
+struct ZoneSpec {
+  std::string name;
+  Polygon outline;
+  std::vector<Polygon> holes;
+  PreformProperties preform;       // the keys the zone leaves out are the [preform]'s
 };
 
 // How the capillary jump at the front enters the weakly compressible solver (model.md, "Weakly
@@ -60,10 +78,6 @@ struct SphSettings {
   ViscosityForm viscosity = ViscosityForm::strain_rate;
   int wall_layers = 0;                     // 0: enough layers to cover the kernel support
   double shifting = 0.0;                   // A of the particle shifting dr = -A h |v| dt grad C; 0: off
-};
-
-struct Polygon {
-  std::vector<Vec2> points;                // closed implicitly, either orientation
 };
 
 struct Circle {
@@ -97,6 +111,13 @@ struct VentSpec {
   Vec2 from, to;
 };
 
+// A named point of the cavity (a pressure transducer or a dielectric flow sensor in the mold): the run
+// records when resin first reaches it and its pressure over time (sensors.csv, summary.json).
+struct SensorSpec {
+  std::string name;
+  Vec2 at;
+};
+
 // The Darcy-projection solver (simulation.solver = "darcy"): one pressure solve per step.
 enum class LinearSolverKind { automatic, cg, amg };  // automatic: CG below ~20,000 unknowns, else AMG
 
@@ -121,12 +142,14 @@ struct Case {
   SimulationSettings simulation;
   ResinProperties resin;
   PreformProperties preform;
+  std::vector<ZoneSpec> zones;             // in file order: a later zone wins where they overlap
   CapillarySettings capillary;
   SphSettings sph;
   DarcySettings darcy;
   MoldGeometry mold;
   std::vector<GateSpec> gates;
   std::vector<VentSpec> vents;
+  std::vector<SensorSpec> sensors;
   OutputSettings output;
 };
 

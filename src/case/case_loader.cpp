@@ -87,6 +87,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.simulation = case_detail::read_simulation(root.table("simulation"));
   result.resin = case_detail::read_resin(root.table("resin"));
   result.preform = case_detail::read_preform(root.table("preform"));
+  result.zones = case_detail::read_zones(root, result.preform);
   result.capillary = case_detail::read_capillary(root.table("capillary"), result.resin);
   result.sph = case_detail::read_sph(root.table("sph"));
   result.darcy = case_detail::read_darcy(root.table("darcy"));
@@ -97,6 +98,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   auto openings = case_detail::read_openings(root, gate_context);
   result.gates = std::move(openings.gates);
   result.vents = std::move(openings.vents);
+  result.sensors = case_detail::read_sensors(root);
   result.output = case_detail::read_output(root.table("output"));
   return result;
 }

@@ -14,6 +14,8 @@ namespace lcmsph::case_detail {
 SimulationSettings read_simulation(const TableReader& simulation);
 ResinProperties read_resin(const TableReader& resin);
 PreformProperties read_preform(const TableReader& preform);
+// A [[zone]]'s preform: the keys it gives, the rest from the bulk [preform].
+PreformProperties read_zone_preform(const TableReader& zone, const PreformProperties& bulk);
 // The resin is needed because "auto" derives the pressure from its surface tension.
 CapillarySettings read_capillary(const TableReader& capillary, const ResinProperties& resin);
 SphSettings read_sph(const TableReader& sph);
@@ -47,5 +49,11 @@ struct Openings {
 };
 // Reads [[gate]] and [[vent]] from the top level together: their names must be unique across both.
 Openings read_openings(const TableReader& root, const GateContext& context);
+
+// The [[sensor]] entries, in file order (names unique among sensors).
+std::vector<SensorSpec> read_sensors(const TableReader& root);
+
+// The [[zone]] entries (with their [[zone.hole]]s), in file order.
+std::vector<ZoneSpec> read_zones(const TableReader& root, const PreformProperties& bulk);
 
 }  // namespace lcmsph::case_detail

@@ -13,7 +13,9 @@ const std::vector<TableSchema>& all_tables() {
        false,
        {"solver", "dimension", "end_time", "output_interval", "fill_threshold", "gravity"}},
       {"resin", false, {"viscosity", "density", "surface_tension", "contact_angle"}},
-      {"preform", false, {"porosity", "permeability", "forchheimer"}},
+      {"preform", false, {"porosity", "permeability", "permeability_2", "angle", "forchheimer"}},
+      {"zone", true, {"name", "points", "hole", "porosity", "permeability", "permeability_2", "angle", "forchheimer"}},
+      {"zone.hole", true, {"points"}},
       {"capillary", false, {"pressure", "method"}},
       {"sph",
        false,
@@ -24,6 +26,7 @@ const std::vector<TableSchema>& all_tables() {
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
       {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure"}},
       {"vent", true, {"name", "from", "to"}},
+      {"sensor", true, {"name", "at"}},
       {"output", false, {"snapshots", "snapshot_interval", "checkpoint_interval", "checkpoint_wall_interval"}},
   };
   return tables;

@@ -207,4 +207,49 @@ Openings read_openings(const TableReader& root, const GateContext& context) {
   return openings;
 }
 
+namespace {
+
+// An entry of [[zone]] or [[sensor]]: labelled "KIND.NAME" in messages, its keys checked, its name
+// valid and unique among those of its kind.
+TableReader named_entry(const TableReader& entry, const std::string& kind, std::set<std::string>& names_taken,
+                        std::string& name) {
+  const TableReader table = labelled_by_name(entry, kind);
+  table.reject_unknown_keys(schema_keys(kind));
+  name = checked_name(table);
+  if (!names_taken.insert(name).second)
+    table.fail("name", fmt::format("duplicate name '{}', names must be unique among {}s", name, kind));
+  return table;
+}
+
+}  // namespace
+
+std::vector<SensorSpec> read_sensors(const TableReader& root) {
+  std::vector<SensorSpec> sensors;
+  std::set<std::string> names_taken;
+  for (const TableReader& entry : root.array_of_tables("sensor")) {
+    SensorSpec spec;
+    const TableReader sensor = named_entry(entry, "sensor", names_taken, spec.name);
+    spec.at = sensor.point("at");
+    sensors.push_back(std::move(spec));
+  }
+  return sensors;
+}
+
+std::vector<ZoneSpec> read_zones(const TableReader& root, const PreformProperties& bulk) {
+  std::vector<ZoneSpec> zones;
+  std::set<std::string> names_taken;
+  for (const TableReader& entry : root.array_of_tables("zone")) {
+    ZoneSpec spec;
+    const TableReader zone = named_entry(entry, "zone", names_taken, spec.name);
+    spec.outline.points = zone.polygon("points");
+    for (const TableReader& hole : zone.array_of_tables("hole")) {
+      hole.reject_unknown_keys(schema_keys("zone.hole"));
+      spec.holes.push_back(Polygon{hole.polygon("points")});
+    }
+    spec.preform = read_zone_preform(zone, bulk);
+    zones.push_back(std::move(spec));
+  }
+  return zones;
+}
+
 }  // namespace lcmsph::case_detail

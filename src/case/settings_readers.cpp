@@ -41,18 +41,48 @@ ResinProperties read_resin(const TableReader& resin) {
   return properties;
 }
 
+namespace {
+
+// permeability (K1), permeability_2 (K2) and angle of a [preform] or a [[zone]]; what a zone leaves out
+// comes from `inherited` (K2 defaults to K1 and the angle to 0 once the zone gives its own K1).
+void read_permeability(const TableReader& table, PreformProperties& properties, const PreformProperties* inherited) {
+  if (const TomlValue* value = table.find("permeability"); value && value->is_array()) {
+    table.fail("permeability", "give K1 in m^2 as one number, and K2 and the angle of K1 as permeability_2 and "
+                               "angle (degrees from x)");
+  }
+  if (inherited != nullptr && table.find("permeability") == nullptr) {
+    if (table.find("permeability_2") != nullptr)
+      table.fail("permeability_2", "give permeability (K1) too: a zone that leaves it out takes the whole "
+                                   "tensor of [preform]");
+    if (table.find("angle") != nullptr)
+      table.fail("angle", "give permeability (K1) too: a zone that leaves it out takes the whole tensor of "
+                          "[preform]");
+    properties.permeability = inherited->permeability;
+    properties.permeability_2 = inherited->permeability_2;
+    properties.angle_deg = inherited->angle_deg;
+    return;
+  }
+  properties.permeability = table.number("permeability", Interval::positive());
+  properties.permeability_2 = table.number_or("permeability_2", properties.permeability, Interval::positive());
+  properties.angle_deg = table.number_or("angle", 0.0, Interval::closed(-360.0, 360.0));
+}
+
+}  // namespace
+
 PreformProperties read_preform(const TableReader& preform) {
   preform.reject_unknown_keys(schema_keys("preform"));
   PreformProperties properties;
   properties.porosity = preform.number("porosity", Interval::open_closed(0.0, 1.0));
-  // An array is the anisotropic form [[Kxx, Kxy], [Kyx, Kyy]], which the solver cannot use yet.
-  if (const TomlValue* permeability = preform.find("permeability");
-      permeability && permeability->is_array()) {
-    preform.fail("permeability",
-                 "a permeability tensor (array) is not supported yet, give one number in m^2");
-  }
-  properties.permeability = preform.number("permeability", Interval::positive());
+  read_permeability(preform, properties, nullptr);
   properties.forchheimer = preform.number_or("forchheimer", 0.0, Interval::non_negative());
+  return properties;
+}
+
+PreformProperties read_zone_preform(const TableReader& zone, const PreformProperties& bulk) {
+  PreformProperties properties = bulk;
+  properties.porosity = zone.number_or("porosity", bulk.porosity, Interval::open_closed(0.0, 1.0));
+  read_permeability(zone, properties, &bulk);
+  properties.forchheimer = zone.number_or("forchheimer", bulk.forchheimer, Interval::non_negative());
   return properties;
 }
 

@@ -27,6 +27,12 @@ void add_darcy_drag(const Particles& P, const NeighbourLists& lists, const PairK
       vx = sum_vx / sum_w;  // sum_w >= the self weight W(0) V_i > 0
       vy = sum_vy / sum_w;
     }
+    if (F.porous()) {  // -(eps mu K^-1 v) / rho*: scaled to the intrinsic density with the other terms
+      const Tensor2& R = F.resistance[i];
+      F.ax[i] -= (R.xx * vx + R.xy * vy) / P.rho[i];
+      F.ay[i] -= (R.xy * vx + R.yy * vy) / P.rho[i];
+      continue;
+    }
     const double rate = coefficient / P.rho[i];
     F.ax[i] -= rate * vx;
     F.ay[i] -= rate * vy;

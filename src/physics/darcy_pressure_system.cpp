@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/directional_mobility.hpp"
+
 namespace lcmsph {
 
 double laplacian_normalisation(const Kernel& kernel, double dx) {
@@ -50,10 +52,12 @@ bool is_wall(const Particles& P, std::size_t i) { return P.kind[i] == ParticleKi
 }  // namespace
 
 void pair_conductances(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
-                       const std::vector<double>& mobility, const std::vector<double>& volume, double kappa,
+                       const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
+                       const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
                        std::vector<double>& g) {
   g.assign(lists.indices.size(), 0.0);
   const std::size_t n = P.size();
+  const bool anisotropic = !directional.empty(), corrected = !moment.empty();
 #pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const double vi = volume[i];
@@ -65,12 +69,48 @@ void pair_conductances(const Particles& P, const NeighbourLists& lists, const Pa
       if (r2 == 0.0) continue;
       const double factor = -(dx * K.grad_x[k] + dy * K.grad_y[k]) / r2;  // -W'(r) / r
       if (factor <= 0.0) continue;  // the quartic's tail (1.8 < r/h < 2) would give a negative conductance
-      const double ki = mobility[i], kj = mobility[j];
+      double ki = mobility[i], kj = mobility[j];
+      if (anisotropic) {
+        const double r = std::sqrt(r2), ex = dx / r, ey = dy / r;
+        ki = directional_mobility(directional[i], ex, ey);
+        kj = directional_mobility(directional[j], ex, ey);
+      }
       const double kij = 2.0 * ki * kj / (ki + kj);
       double gij = 2.0 * kappa * vi * vj * kij * factor;
       if (is_wall(P, i) != is_wall(P, j)) gij *= 0.5;
+      if (corrected) {
+        const double r = std::sqrt(r2), ex = dx / r, ey = dy / r;
+        gij *= 2.0 / (quadratic_form(moment[i], ex, ey) + quadratic_form(moment[j], ex, ey));
+      }
       g[k] = gij;
     }
+  }
+}
+
+void spacing_moments(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
+                     const std::vector<double>& volume, double kappa, std::vector<Tensor2>& moment) {
+  const std::size_t n = P.size();
+  moment.resize(n);
+#pragma omp parallel for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    Tensor2 m{1.0, 0.0, 1.0};
+    if (P.kind[i] == ParticleKind::resin) {
+      m = Tensor2{};
+      for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+        const std::uint32_t j = lists.indices[k];
+        const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 == 0.0) continue;
+        const double factor = -(dx * K.grad_x[k] + dy * K.grad_y[k]) / r2;
+        if (factor <= 0.0) continue;
+        const double w = kappa * volume[j] * factor;
+        m.xx += w * dx * dx;
+        m.xy += w * dx * dy;
+        m.yy += w * dy * dy;
+      }
+      if (!(m.xx > 0.0 && m.yy > 0.0)) m = Tensor2{1.0, 0.0, 1.0};
+    }
+    moment[i] = m;
   }
 }
 

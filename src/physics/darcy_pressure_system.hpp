@@ -20,6 +20,7 @@
 #include <Eigen/Sparse>
 
 #include "geometry/vec2.hpp"
+#include "physics/permeability_tensor.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
@@ -51,9 +52,24 @@ void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, 
                        double self_weight, double lattice_sum, std::vector<double>& volume);
 
 // g_ij for every list entry (CSR, aligned with lists.indices); 0 for pairs that take no part.
+// `directional` empty: every particle isotropic with k = mobility[i]. Otherwise the per-particle B of
+// directional_mobility.hpp, and k_ij the harmonic mean of the two ends' k(e_ij) = (e.B.e)^-2.
+// `moment` empty: nothing more. Otherwise each resin particle's spacing moment (spacing_moments), and
+// the pair's conductance is divided by the mean of e.M.e at its two ends.
 void pair_conductances(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
-                       const std::vector<double>& mobility, const std::vector<double>& volume, double kappa,
+                       const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
+                       const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
                        std::vector<double>& g);
+
+// The second moment of the isotropic Laplacian's weights about each resin particle, in units of the
+// lattice's, M_i = kappa sum_j V_j max(0, -W'/r) r_ij (x) r_ij over its whole list (the identity on the
+// lattice of spacing dx; the identity for the other kinds). Where the preform's porosity varies the
+// resin spreads to eps1/eps2 of its area in a zone of lower porosity: its spacing is then no longer the
+// lattice's that kappa was measured on (a 1D strip's rows spread along it, to 1.25 dx from eps 0.5 to
+// 0.4, where the moment along the strip is 0.914: the zone's pressure gradient read 3.9 % steep).
+// Dividing a pair's conductance by e.M.e along it restores the moment along each direction.
+void spacing_moments(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
+                     const std::vector<double>& volume, double kappa, std::vector<Tensor2>& moment);
 
 using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 

@@ -37,17 +37,19 @@ void corrected_gradients(const Particles& P, const NeighbourLists& lists, const 
 }
 
 double darcy_velocities(Particles& P, const NeighbourLists& lists, const PairKernels& K,
-                        const std::vector<double>& mobility, double porosity, Vec2 rho_g, std::vector<double>& gx,
-                        std::vector<double>& gy) {
+                        const std::vector<Tensor2>& mobility, const std::vector<double>& porosity, Vec2 rho_g,
+                        std::vector<double>& gx, std::vector<double>& gy) {
   corrected_gradients(P, lists, K, P.p, gx, gy);
   double max_speed2 = 0.0;
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static, 256) reduction(max : max_speed2)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
-    const double c = mobility[i] / porosity;
-    P.vx[i] = -c * (gx[i] - rho_g.x);
-    P.vy[i] = -c * (gy[i] - rho_g.y);
+    const Tensor2& k = mobility[i];
+    const double cxx = k.xx / porosity[i], cxy = k.xy / porosity[i], cyy = k.yy / porosity[i];
+    const double fx = gx[i] - rho_g.x, fy = gy[i] - rho_g.y;
+    P.vx[i] = -(cxx * fx + cxy * fy);
+    P.vy[i] = -(cxy * fx + cyy * fy);
     max_speed2 = std::max(max_speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
   }
   return std::sqrt(max_speed2);

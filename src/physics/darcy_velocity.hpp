@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/vec2.hpp"
+#include "physics/permeability_tensor.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/particles.hpp"
@@ -18,10 +19,10 @@ namespace lcmsph {
 void corrected_gradients(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                          const std::vector<double>& field, std::vector<double>& gx, std::vector<double>& gy);
 
-// Sets vx, vy of every resin particle from the pressures P.p; returns the largest speed. `gx`, `gy`
-// are scratch.
+// Sets vx, vy of every resin particle from the pressures P.p, v = -(k / eps) (grad p - rho g) with the
+// particle's mobility tensor and porosity; returns the largest speed. `gx`, `gy` are scratch.
 double darcy_velocities(Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
-                        const std::vector<double>& mobility, double porosity, Vec2 rho_g, std::vector<double>& gx,
-                        std::vector<double>& gy);
+                        const std::vector<Tensor2>& mobility, const std::vector<double>& porosity, Vec2 rho_g,
+                        std::vector<double>& gx, std::vector<double>& gy);
 
 }  // namespace lcmsph

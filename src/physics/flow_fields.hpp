@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "physics/permeability_tensor.hpp"
+
 namespace lcmsph {
 
 struct FlowFields {
@@ -23,6 +25,15 @@ struct FlowFields {
   std::vector<double> ax, ay, drho;
   // grad C of particle shifting (resin).
   std::vector<double> shift_x, shift_y;
+  // Zoned or anisotropic preforms only (all empty for one isotropic preform, whose numbers are in
+  // ModelParameters). Per particle: s = eps / eps_bulk, the solver carrying rho* = s rho, the resin mass
+  // per mixture volume over the bulk's (model.md, "Porosity that varies in space": a particle crossing
+  // from eps1 to eps2 must not read as a compression), so that its intrinsic density is rho* / s;
+  // the Darcy resistance eps mu K^-1; the Forchheimer coefficient.
+  std::vector<double> porosity_scale;
+  std::vector<Tensor2> resistance;
+  std::vector<double> forchheimer;
+  bool porous() const { return !porosity_scale.empty(); }
 
   void resize(std::size_t n) {
     for (auto* v : {&visc_vx, &visc_vy, &phi_xx, &phi_xy, &phi_yy, &normal_x, &normal_y, &ax, &ay, &drho, &shift_x, &shift_y, &volume,

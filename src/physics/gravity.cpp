@@ -13,4 +13,14 @@ void add_gravity(const Particles& P, Vec2 g, FlowFields& F) {
   }
 }
 
+void scale_to_intrinsic_density(const Particles& P, FlowFields& F) {
+  const std::size_t n = P.size();
+#pragma omp for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    F.ax[i] *= F.porosity_scale[i];
+    F.ay[i] *= F.porosity_scale[i];
+  }
+}
+
 }  // namespace lcmsph

@@ -17,4 +17,14 @@ namespace lcmsph {
 void add_symmetric_pressure_gradient(const Particles& particles, const NeighbourLists& lists,
                                      const PairKernels& kernels, double correction, FlowFields& fields);
 
+// Zoned preforms: the resin spreads to eps1/eps2 of its area in a zone of lower porosity, and its
+// spacing there is no longer the lattice's whose gradient moment `correction` is (in a 1D strip the rows
+// spread along it to 1.25 dx from eps 0.5 to 0.4, where the moment along it is 3.5 % low: the zone's
+// pressure gradient read 4.6 % steep). Called right after add_symmetric_pressure_gradient with
+// correction 1, while F.ax, F.ay hold only the pressure term: each resin particle's term is multiplied
+// by the inverse of its own moment M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij where its support is
+// complete (both diagonal entries within 20 % of the lattice's), else by `correction` (at the front).
+void correct_pressure_gradient_by_moments(const Particles& particles, const NeighbourLists& lists,
+                                          const PairKernels& kernels, double correction, FlowFields& fields);
+
 }  // namespace lcmsph

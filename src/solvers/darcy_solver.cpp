@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <fmt/format.h>
 
 #include "boundary/darcy_ghosts.hpp"
+#include "physics/directional_mobility.hpp"
 #include "geometry/seeding.hpp"
 #include "physics/darcy_velocity.hpp"
 #include "physics/darcy_shifting.hpp"
@@ -19,28 +21,67 @@ constexpr double kGateSlopeRelaxation = 0.5;  // of a pressure gate's ghost grad
 constexpr double kDensityTolerance = 1e-4;  // relative residual of the density correction's solve
 constexpr int kFirstSolveIterations = 4;  // the ghosts' gradients start from rest: iterate them in
 
+// The preform at each gate, from the region just inside it: its porosity, and its mobility normal to a
+// segment gate (n.k.n: the gate line is an isobar, so the flux through it is k_nn |grad p|) or, round a
+// port, sqrt(det k) (the mean radial mobility of an anisotropic preform).
+std::vector<DarcyGates::GatePreform> gate_preforms(const Mold& mold, const ParticlePreform& preform, double dx) {
+  std::vector<DarcyGates::GatePreform> out;
+  for (const Opening& gate : mold.gates()) {
+    const Vec2 inside = gate.is_circle() ? gate.centre + Vec2{gate.radius + 0.5 * dx, 0.0}
+                                         : gate.from + (0.5 * gate.width) * gate.tangent + (0.5 * dx) * gate.inward_normal;
+    const PreformRegion& region = preform.regions()[preform.region_at(inside)];
+    const Tensor2& k = region.mobility;
+    const double mobility = gate.is_circle() ? (region.isotropic ? k.xx : std::sqrt(determinant(k)))
+                                             : (region.isotropic ? k.xx : quadratic_form(k, gate.inward_normal.x, gate.inward_normal.y));
+    out.push_back({region.porosity, mobility, region.porosity / preform.bulk_porosity()});
+  }
+  return out;
+}
+
+std::vector<Tensor2> calibrated_directions(const ParticlePreform& preform, const Kernel& kernel, double dx) {
+  std::vector<Tensor2> out;
+  if (!preform.anisotropic()) return out;
+  for (std::size_t r = 0; r < preform.regions().size(); ++r) {
+    const std::optional<Tensor2> B = calibrate_directional_mobility(kernel, dx, preform.regions()[r].mobility);
+    if (!B) {
+      const PreformProperties& p = preform.map().properties(r);
+      throw std::runtime_error(fmt::format("the anisotropy of {} (K1/K2 = {:.3g}) is too strong for the particle "
+                                           "lattice's directions (at sph.smoothing_ratio = 1.5 a K1/K2 between 1/10 and 10 works at any angle)",
+                                           r == 0 ? std::string("[preform]") : "zone '" + preform.map().name(r) + "'",
+                                           p.permeability / p.permeability_2));
+    }
+    out.push_back(*B);
+  }
+  return out;
+}
+
 }  // namespace
 
 DarcySolver::DarcySolver(const Case& c)
     : mold_(c.mold, c.gates, c.vents),
       derived_(derive_parameters(c, mold_)),
       kernel_(c.sph.kernel, derived_.model.smoothing_length, 2),
+      preform_(c.preform, c.zones, c.resin.viscosity),
+      region_directional_(calibrated_directions(preform_, kernel_, derived_.model.spacing)),
+      gate_preform_(gate_preforms(mold_, preform_, derived_.model.spacing)),
       gates_(mold_.gates(), c.gates, make_lattice(mold_, derived_.model.spacing), derived_.inlet_layers,
-             derived_.model.permeability / derived_.model.viscosity, derived_.model.porosity,
-             derived_.model.capillary_pressure) {
+             gate_preform_, derived_.model.capillary_pressure) {
   const ModelParameters& model = derived_.model;
   const double dx = model.spacing;
   capillary_pressure_ = model.capillary_pressure;
   courant_ = c.darcy.courant;
+  for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
   shifting_ = c.darcy.shifting;
   max_time_step_ = c.darcy.max_time_step;
   end_time_ = c.simulation.end_time;
   kappa_ = laplacian_normalisation(kernel_, dx);
+  wall_pull_ = 1.02 * first_row_wall_pull(kernel_, dx, derived_.wall_layers);
   lattice_density_ = lattice_kernel_sum(kernel_, dx);
 
   const Lattice lattice = make_lattice(mold_, dx);
   for (const Vec2& w : seed_wall_particles(mold_, lattice, derived_.wall_layers))
     particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * dx * dx, ParticleKind::wall, -1);
+  preform_.set_walls(particles_, mold_);
   gates_.seed(particles_, model.rest_density);
   air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
   const std::size_t expected = seed_cavity_nodes(mold_, lattice).size() + particles_.size();
@@ -73,7 +114,6 @@ void DarcySolver::assign_roles() {
   roles_.unknowns = u;
 
   const ModelParameters& model = derived_.model;
-  const double mobility = model.permeability / model.viscosity;
   const Vec2 rho_g = model.rest_density * model.gravity;
   // Pressure gates continue the resin's field behind the line with the gate's mean gradient of the last
   // solve: a column's own flux would feed back on itself (a column that took more would steepen its
@@ -88,7 +128,7 @@ void DarcySolver::assign_roles() {
     const std::size_t g = columns[k].gate;
     if (!gates_.pressure_driven(k)) continue;
     const double steepest = std::max(gates_.spec(k).pressure - capillary_pressure_, 0.0) / model.spacing;
-    const double measured = std::clamp(gate_flux[g] / gate_width[g] / mobility, 0.0, steepest);
+    const double measured = std::clamp(gate_flux[g] / gate_width[g] / gate_preform_[g].mobility, 0.0, steepest);
     if (gate_slope_[g] < 0.0) gate_slope_[g] = measured;
     else if (k == 0 || columns[k - 1].gate != g) gate_slope_[g] += kGateSlopeRelaxation * (measured - gate_slope_[g]);
   }
@@ -101,7 +141,7 @@ void DarcySolver::assign_roles() {
       const double s = gates_.continuation_depth(k, {P.x[i], P.y[i]});
       // The normal gradient behind the gate: -dp/dn = q / (k w) - rho g.n (Darcy), the column's flux q
       // being imposed (velocity gates) or the last solve's (pressure gates).
-      const double slope = (gates_.pressure_driven(k) ? gate_slope_[col.gate] : col.flux / col.width / mobility) -
+      const double slope = (gates_.pressure_driven(k) ? gate_slope_[col.gate] : col.flux / col.width / gate_preform_[col.gate].mobility) -
                            dot(rho_g, col.normal);
       roles_.unknown[i] = column_unknown[k];
       roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
@@ -136,6 +176,7 @@ void DarcySolver::solve_pressure(bool with_density_correction) {
   {
     ScopedPhase timer(phase_times_, "ghost_pressures");
     SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
+    if (!preform_.uniform() || preform_.anisotropic()) surface.resistance = &preform_fields_.resistance;
     set_surface_ghost_pressures(P, lists_, mold_, surface);
   }
   {
@@ -183,7 +224,7 @@ void DarcySolver::solve_pressure(bool with_density_correction) {
   const std::vector<double> flux = flux_from_kind(P, lists_, conductance_, rho_g, ParticleKind::inlet, columns.size());
   for (std::size_t k = 0; k < columns.size(); ++k)
     if (gates_.pressure_driven(k)) columns[k].flux = flux[k];
-  gates_.update_velocities(model.porosity);
+  gates_.update_velocities();
 }
 
 // Density invariance, the second step of Hu & Adams (2007)'s projection: the divergence-free velocity
@@ -241,7 +282,8 @@ void DarcySolver::correct_density() {
   const double cap = 0.25 * derived_.model.spacing;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
-    double dx = -mobility_[i] * gradient_x_[i], dy = -mobility_[i] * gradient_y_[i];
+    const Tensor2& k = preform_fields_.mobility_tensor[i];
+    double dx = -(k.xx * gradient_x_[i] + k.xy * gradient_y_[i]), dy = -(k.xy * gradient_x_[i] + k.yy * gradient_y_[i]);
     remove_push_into_gates({P.x[i], P.y[i]}, dx, dy);
     const double len = std::sqrt(dx * dx + dy * dy);
     if (len > cap) {
@@ -254,11 +296,11 @@ void DarcySolver::correct_density() {
 }
 
 // The largest speed of a resin particle at the front (one with an air ghost in its support).
-double DarcySolver::front_speed() const {
+void DarcySolver::mark_front() {
   const Particles& P = particles_;
-  double speed2 = 0.0;
   const std::size_t n = P.size();
-#pragma omp parallel for schedule(static, 256) reduction(max : speed2)
+  at_front_.assign(n, 0);
+#pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     bool at_front = false;
@@ -266,8 +308,17 @@ double DarcySolver::front_speed() const {
       const std::uint32_t j = lists_.indices[k];
       at_front = P.kind[j] == ParticleKind::air && P.tag[j] != kFillerTag;
     }
-    if (at_front) speed2 = std::max(speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
+    at_front_[i] = at_front;
   }
+}
+
+double DarcySolver::front_speed() const {
+  const Particles& P = particles_;
+  double speed2 = 0.0;
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static, 256) reduction(max : speed2)
+  for (std::size_t i = 0; i < n; ++i)
+    if (at_front_[i]) speed2 = std::max(speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
   return std::sqrt(speed2);
 }
 
@@ -300,6 +351,7 @@ void DarcySolver::step() {
   }
   {
     ScopedPhase timer(phase_times_, "ghosts");
+    if (!preform_.uniform()) refresh_preform();  // the resin's volumes, which the air lattice deposits
     air_.update(P, true);  // the cavity at a gate is the buffer's, never air
     append_surface_ghosts(P, air_, mold_, kernel_.support(), model.rest_density, stamp_);
     sort_by_lattice_row();  // ghosts too: the fillers are unknowns (all ghosts go again at the step's end)
@@ -320,9 +372,11 @@ void DarcySolver::step() {
 #pragma omp parallel
   compute_pair_kernels(P, lists_, kernel_, pair_kernels_);  // its loop is orphaned: it needs a team
   timer.emplace(phase_times_, "conductances");
-  mobility_.assign(n, model.permeability / model.viscosity);
+  refresh_preform();
   laplacian_volumes(P, lists_, pair_kernels_, kernel_.value(0.0), lattice_density_, volume_);
-  pair_conductances(P, lists_, pair_kernels_, mobility_, volume_, kappa_, conductance_);
+  if (porosity_varies_) spacing_moments(P, lists_, pair_kernels_, volume_, kappa_, spacing_moment_);
+  pair_conductances(P, lists_, pair_kernels_, preform_fields_.mobility, directional_, spacing_moment_, volume_, kappa_,
+                    conductance_);
   gates_.cut_pairs_outside_gates(P, lists_, conductance_);
   timer.reset();
 
@@ -332,16 +386,18 @@ void DarcySolver::step() {
   for (int it = 0; it < iterations; ++it) {
     solve_pressure(it == iterations - 1);
     ScopedPhase velocity_timer(phase_times_, "velocity");
-    max_speed = darcy_velocities(P, lists_, pair_kernels_, mobility_, model.porosity, rho_g, gradient_x_, gradient_y_);
+    max_speed = darcy_velocities(P, lists_, pair_kernels_, preform_fields_.mobility_tensor, preform_fields_.porosity, rho_g,
+                                 gradient_x_, gradient_y_);
   }
   first_solve_ = false;
   timer.emplace(phase_times_, "move");
+  mark_front();
   dt_ = next_time_step(max_speed, front_speed());
 
   if (shifting_ > 0.0)
     shift_darcy_particles(P, lists_, pair_kernels_, shifting_, kernel_.h(), dt_,
-                          model.rest_density * model.spacing * model.spacing, 0.1 * model.spacing, gradient_x_,
-                          gradient_y_);
+                          model.rest_density * model.spacing * model.spacing, 0.1 * model.spacing, shift_anisotropy_,
+                          wall_pull_, gradient_x_, gradient_y_);
   move_particles(dt_);
   timer.reset();
   correct_density();  // on the kernels of the start of the step (the move is a Courant fraction of h)
@@ -351,6 +407,29 @@ void DarcySolver::step() {
   time_ += dt_;
   ++steps_;
   handle_inflow_outflow();
+}
+
+void DarcySolver::refresh_preform() {
+  Particles& P = particles_;
+  preform_.update(P, preform_fields_);
+  const std::size_t n = P.size();
+  if (!preform_.uniform()) {
+    const double scale = derived_.model.rest_density / preform_.bulk_porosity();
+    for (std::size_t i = 0; i < n; ++i)
+      if (P.kind[i] == ParticleKind::resin) P.rho[i] = scale * preform_fields_.porosity[i];
+  }
+  if (region_directional_.empty()) {
+    directional_.clear();
+    shift_anisotropy_.clear();
+    return;
+  }
+  directional_.resize(n);
+  shift_anisotropy_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    directional_[i] = region_directional_[preform_fields_.region[i]];
+    const Tensor2& k = preform_fields_.mobility_tensor[i];
+    shift_anisotropy_[i] = (1.0 / std::sqrt(determinant(k))) * k;
+  }
 }
 
 void DarcySolver::move_particles(double dt) {
@@ -433,6 +512,7 @@ std::string DarcySolver::check_health(double) const {
 FlowDiagnostics DarcySolver::diagnostics() const {
   const Particles& P = particles_;
   FlowDiagnostics d = resin_diagnostics(P, derived_.model.spacing, derived_.model.rest_density, derived_.cavity_area);
+  d.max_density_variation = 0.0;  // incompressible (with zones, rho is the region's rest density rho0 eps / eps_bulk)
   d.time = time_;
   d.gate_pressures = gates_.gate_pressures();
   d.gate_flow_rates = gates_.gate_flow_rates();

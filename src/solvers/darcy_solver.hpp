@@ -17,6 +17,7 @@
 #include "boundary/darcy_gates.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "physics/darcy_pressure_system.hpp"
+#include "physics/particle_preform.hpp"
 #include "solvers/fill_solver.hpp"
 #include "solvers/linear_solver.hpp"
 #include "solvers/phase_timer.hpp"
@@ -58,34 +59,47 @@ class DarcySolver final : public FillSolver {
   void sort_by_lattice_row();
   void correct_density();
   double next_time_step(double max_speed, double max_front_speed) const;
+  void mark_front();  // at_front_: resin with the unwetted cavity in its support
   double front_speed() const;
   void move_particles(double dt);
   void handle_inflow_outflow();
   void keep_resin_in_front_of_gates();
   void remove_push_into_gates(Vec2 x, double& dx, double& dy) const;
+  // The preform at every particle (after a move, ghosts or a sort); resin gets the rest density of its
+  // region, rho0 eps / eps_bulk, so that m / rho stays the area of mold it fills.
+  void refresh_preform();
 
   Mold mold_;
   DerivedParameters derived_;
   Kernel kernel_;
+  ParticlePreform preform_;
+  std::vector<Tensor2> region_directional_;  // per region: B of directional_mobility (anisotropic cases)
+  std::vector<DarcyGates::GatePreform> gate_preform_;
   DarcyGates gates_;
   AirLattice air_;
   Particles particles_;        // walls, gate buffers and resin, sorted by lattice row every step
   NeighbourLists lists_;
   PairKernels pair_kernels_;
-  std::vector<double> mobility_, conductance_, volume_;
+  ParticlePreformFields preform_fields_;
+  std::vector<Tensor2> directional_;  // per particle B (empty when every region is isotropic)
+  std::vector<Tensor2> shift_anisotropy_;  // per particle k / sqrt(det k) (empty when all are isotropic)
+  std::vector<Tensor2> spacing_moment_;  // per particle (empty unless the porosity varies)
+  bool porosity_varies_ = false;
+  std::vector<double> conductance_, volume_;
   PressureRoles roles_;
   PressureMatrix matrix_;
   Eigen::VectorXd rhs_, solution_, density_excess_, density_potential_;
   std::vector<double> gradient_x_, gradient_y_, scratch_field_;
   std::unique_ptr<PressureLinearSolver> linear_;
   LinearSolveReport last_solve_;
-  std::vector<std::uint8_t> stamp_;
+  std::vector<std::uint8_t> stamp_, at_front_;
   std::vector<std::uint32_t> order_;  // scratch of sort_by_lattice_row
   std::vector<std::int64_t> order_key_;
   std::vector<double> gate_slope_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m
   OutflowTotals outflow_;
   PhaseTimes phase_times_;
   double kappa_ = 1.0;
+  double wall_pull_ = 0.0;  // 1.02 x first_row_wall_pull: the shift's guard against sinking into walls
   double lattice_density_ = 1.0;  // sum over the lattice of dx^2 W: sigma of resin at rest
 
   double capillary_pressure_ = 0.0;

@@ -36,7 +36,7 @@ void choose_sound_speed(const Case& c, DerivedParameters& d) {
   }
   const double zeta = c.sph.max_density_variation, U = d.max_gate_velocity, L = d.flow_length;
   const double rho = c.resin.density, mu = c.resin.viscosity;
-  const double body_force = d.model.darcy_coefficient() * U / rho + norm(c.simulation.gravity);
+  const double body_force = d.max_darcy_coefficient * U / rho + norm(c.simulation.gravity);
   struct Term { double c2; const char* name; };
   const Term terms[] = {
       {U * U / zeta, "eq. (14) velocity term U^2/zeta"},
@@ -67,7 +67,7 @@ void estimate_fill(const Case& c, const Mold& mold, DerivedParameters& d) {
     }
     d.has_pressure_gates = true;
     const double drive = g.pressure - m.capillary_pressure;  // > 0: checked when the case is read
-    d.max_gate_velocity = std::max(d.max_gate_velocity, drive / (m.darcy_coefficient() * L));
+    d.max_gate_velocity = std::max(d.max_gate_velocity, drive / (d.min_darcy_coefficient * L));
     d.fill_rate += d.cavity_area * 2.0 * drive / (m.darcy_coefficient() * L * L);
   }
   d.fill_time_lower_bound = d.cavity_area / d.fill_rate;
@@ -80,7 +80,7 @@ void choose_time_step(const Case& c, DerivedParameters& d) {
     return;
   }
   const double h = d.model.smoothing_length, rho = c.resin.density, mu = c.resin.viscosity;
-  const double acceleration = d.model.darcy_coefficient() * d.max_gate_velocity / rho +
+  const double acceleration = d.max_darcy_coefficient * d.max_gate_velocity / rho +
                               norm(c.simulation.gravity) +
                               2.0 * std::abs(d.model.capillary_jump()) / (rho * h);
   struct Limit { double dt; const char* name; };
@@ -122,11 +122,23 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
   d.wall_layers = c.sph.wall_layers > 0 ? c.sph.wall_layers : cover;
   d.inlet_layers = cover + 1;
 
+  // The preform's extremes over the bulk and the zones, each region by its smaller principal value for
+  // the drag (the stiffest: sound speed, time step) and its larger for the fastest flow (velocity scale).
+  d.max_darcy_coefficient = d.min_darcy_coefficient = m.darcy_coefficient();
+  if (!c.zones.empty() || !c.preform.isotropic()) {
+    auto consider = [&](const PreformProperties& p) {
+      const double k_min = std::min(p.permeability, p.permeability_2), k_max = std::max(p.permeability, p.permeability_2);
+      d.max_darcy_coefficient = std::max(d.max_darcy_coefficient, p.porosity * m.viscosity / k_min);
+      d.min_darcy_coefficient = std::min(d.min_darcy_coefficient, p.porosity * m.viscosity / k_max);
+    };
+    consider(c.preform);
+    for (const ZoneSpec& z : c.zones) consider(z.preform);
+  }
   d.flow_length = mold.max_flow_length();
   d.cavity_area = mold.cavity_area();
   estimate_fill(c, mold, d);
   d.darcy_pressure_scale = m.darcy_coefficient() * d.max_gate_velocity * d.flow_length;
-  d.darcy_relaxation_time = c.resin.density / m.darcy_coefficient();
+  d.darcy_relaxation_time = c.resin.density / d.max_darcy_coefficient;
 
   d.pore_radius = std::sqrt(8.0 * m.permeability / m.porosity);
   d.reynolds_number = c.resin.density * m.porosity * d.max_gate_velocity * std::sqrt(m.permeability) / m.viscosity;

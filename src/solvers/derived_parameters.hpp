@@ -28,6 +28,10 @@ struct DerivedParameters {
   // fill time eps mu L^2 / (2 K (P - p_c)).
   double fill_time_lower_bound = 0.0;
   bool has_pressure_gates = false;    // then fill_time_lower_bound is an estimate
+  // eps mu / K over the bulk preform and the zones: the largest (K the smaller principal value; the
+  // stiffest drag, for c_s and dt) and the smallest (K the larger; the fastest flow, for the velocity
+  // scale of pressure gates). Both are the bulk's eps mu / K for a uniform isotropic preform.
+  double max_darcy_coefficient = 0.0, min_darcy_coefficient = 0.0;
   double darcy_pressure_scale = 0.0;  // eps mu U L / K, Pa (eq. 21 over L; P - p_c for a pressure gate)
   std::string sound_speed_source;     // which term of eq. (14) set c_s, or "case"
   double time_step = 0.0;             // s, the weakly compressible solver's

@@ -13,6 +13,7 @@
 #include "physics/darcy_drag.hpp"
 #include "physics/equation_of_state.hpp"
 #include "physics/particle_shifting.hpp"
+#include "physics/porosity_scale.hpp"
 #include "physics/pressure_gradient.hpp"
 #include "physics/viscous_stress.hpp"
 #include "solvers/predictor_corrector.hpp"
@@ -23,7 +24,10 @@ namespace lcmsph {
 WcsphSolver::WcsphSolver(const Case& c)
     : mold_(c.mold, c.gates, c.vents),
       derived_(derive_parameters(c, mold_)),
-      kernel_(c.sph.kernel, derived_.model.smoothing_length, 2) {
+      kernel_(c.sph.kernel, derived_.model.smoothing_length, 2),
+      preform_(c.preform, c.zones, c.resin.viscosity),
+      porous_(!preform_.uniform() || preform_.anisotropic()) {
+  for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
   const ModelParameters& model = derived_.model;
   const double dx = model.spacing;
   particle_volume_ = dx * dx;
@@ -41,7 +45,16 @@ WcsphSolver::WcsphSolver(const Case& c)
   for (const Vec2& w : walls)
     particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * particle_volume_,
                          ParticleKind::wall, -1);
+  preform_.set_walls(particles_, mold_);
+  if (!preform_.uniform()) smooth_porosity_ = SmoothPorosity(preform_.map(), kernel_, dx, mold_.lower(), mold_.upper());
   inflow_->seed(particles_, model.rest_density);
+  if (porous_) {  // rho* = s rho0 and m = rho* V at rest (the buffer's follow its pressure from the first step)
+    refresh_preform();
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      particles_.rho[i] *= fields_.porosity_scale[i];
+      particles_.m[i] *= fields_.porosity_scale[i];
+    }
+  }
   initial_resin_mass_ = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
   if (needs_air_lattice())
     air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
@@ -83,15 +96,16 @@ void WcsphSolver::evaluate_rates() {
   // (with its barrier), so the threads are started once, not once per pass.
 #pragma omp parallel
   {
+  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     F.ax[i] = F.ay[i] = F.drho[i] = 0.0;
     if (P.kind[i] != ParticleKind::resin) continue;
-    P.p[i] = pressure_from_density(P.rho[i], model.rest_density, model.sound_speed);
+    P.p[i] = pressure_from_density(F.porous() ? P.rho[i] / F.porosity_scale[i] : P.rho[i], model.rest_density,
+                                   model.sound_speed);
     F.visc_vx[i] = P.vx[i];
     F.visc_vy[i] = P.vy[i];
   }
-  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
   inflow_->update_buffer(P, lists_, pair_kernels_, model, F);  // from resin only
   update_wall_particles(P, lists_, pair_kernels_, model, particle_volume_, wall_normals_, F);  // from resin and buffer
 #pragma omp for schedule(static, 256)
@@ -102,7 +116,12 @@ void WcsphSolver::evaluate_rates() {
   }
 
   continuity(P, lists_, pair_kernels_, F);
-  add_symmetric_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
+  if (porosity_varies_) {
+    add_symmetric_pressure_gradient(P, lists_, pair_kernels_, 1.0, F);
+    correct_pressure_gradient_by_moments(P, lists_, pair_kernels_, model.gradient_correction, F);
+  } else {
+    add_symmetric_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
+  }
   if (model.capillary_jump() != 0.0) compute_colour_gradients(P, air_, kernel_, model.gradient_correction, F);
   if (model.viscous == ViscosityForm::strain_rate) {
     strain_rate(P, lists_, pair_kernels_, F);
@@ -111,14 +130,21 @@ void WcsphSolver::evaluate_rates() {
   }
   add_darcy_drag(P, lists_, pair_kernels_, model, kernel_.value(0.0), F);
   add_forchheimer_drag(P, model, F);
-  add_gravity(P, model.gravity, F);
-  add_capillary_force(P, model.capillary_jump(), F);
+  if (F.porous()) {
+    add_capillary_force(P, model.capillary_jump(), F);
+    scale_to_intrinsic_density(P, F);
+    add_gravity(P, model.gravity, F);
+  } else {
+    add_gravity(P, model.gravity, F);
+    add_capillary_force(P, model.capillary_jump(), F);
+  }
   }  // omp parallel
 }
 
 void WcsphSolver::step() {
   Particles& P = particles_;
   if (lists_stale_ || drift_since_rebuild_ > 0.5 * skin_) rebuild_neighbours();
+  if (porous_) refresh_preform();
   if (needs_air_lattice()) air_.update(P);
   const std::size_t n = P.size();
   const double dt = dt_;
@@ -178,10 +204,11 @@ std::string WcsphSolver::check_health(double density_limit) const {
     if (!std::isfinite(P.x[i]) || !std::isfinite(P.y[i]) || !std::isfinite(P.vx[i]) ||
         !std::isfinite(P.vy[i]) || !std::isfinite(P.rho[i]))
       return fmt::format("non-finite state of a resin particle at t = {:.6g} s", time_);
-    const double variation = std::abs(P.rho[i] - rho0) / rho0;
+    const double rho = porous_ && i < fields_.porosity_scale.size() ? P.rho[i] / fields_.porosity_scale[i] : P.rho[i];
+    const double variation = std::abs(rho - rho0) / rho0;
     if (variation > density_limit)
-      return fmt::format("density variation {:.2f} % at t = {:.6g} s exceeds {:.2f} %", 100.0 * variation, time_,
-                         100.0 * density_limit);
+      return fmt::format("density variation {:.2f} % at t = {:.6g} s exceeds {:.2f} % (resin particle at x = {:.6g}, "
+                         "y = {:.6g} m)", 100.0 * variation, time_, 100.0 * density_limit, P.x[i], P.y[i]);
   }
   return {};
 }
@@ -189,12 +216,23 @@ std::string WcsphSolver::check_health(double density_limit) const {
 FlowDiagnostics WcsphSolver::diagnostics() const {
   const Particles& P = particles_;
   FlowDiagnostics d = resin_diagnostics(P, derived_.model.spacing, derived_.model.rest_density, derived_.cavity_area);
+  if (porous_) {  // of the intrinsic density rho* / s
+    const double rho0 = derived_.model.rest_density;
+    d.max_density_variation = 0.0;
+    for (std::size_t i = 0; i < P.size() && i < fields_.porosity_scale.size(); ++i)
+      if (P.kind[i] == ParticleKind::resin)
+        d.max_density_variation = std::max(d.max_density_variation, std::abs(P.rho[i] / fields_.porosity_scale[i] - rho0) / rho0);
+  }
   d.time = time_;
-  d.gate_pressures = inflow_->gate_pressures(P, kernel_, derived_.model);
+  d.gate_pressures = inflow_->gate_pressures(P, kernel_, derived_.model, fields_.porous() ? &fields_ : nullptr);
   for (double& p : d.gate_pressures) p += derived_.model.pressure_datum;  // relative to ambient
   // The gate imposes the interstitial velocity U: the resin flow rate is eps U w.
-  for (const GateBuffer& b : inflow_->gates())
-    d.gate_flow_rates.push_back(derived_.model.porosity * b.velocity * b.opening.width);
+  for (const GateBuffer& b : inflow_->gates()) {
+    const Vec2 inside = b.opening.from + (0.5 * b.opening.width) * b.opening.tangent +
+                        (0.5 * derived_.model.spacing) * b.opening.inward_normal;
+    const double eps = porous_ ? preform_.regions()[preform_.region_at(inside)].porosity : derived_.model.porosity;
+    d.gate_flow_rates.push_back(eps * b.velocity * b.opening.width);
+  }
   d.injected_volume = injected_volume_;
   d.initial_resin_mass = initial_resin_mass_;
   d.injected_mass = injected_mass_;
@@ -219,10 +257,32 @@ double WcsphSolver::filled_fraction() const {
 
 void WcsphSolver::fill_cavity_with_resin() {
   const double rho0 = derived_.model.rest_density;
-  for (const Vec2& node : seed_cavity_nodes(mold_, make_lattice(mold_, derived_.model.spacing)))
-    particles_.push_back(node.x, node.y, 0.0, 0.0, rho0, rho0 * particle_volume_, ParticleKind::resin, 0);
+  for (const Vec2& node : seed_cavity_nodes(mold_, make_lattice(mold_, derived_.model.spacing))) {
+    const double s = porous_ ? preform_.regions()[preform_.region_at(node)].porosity / preform_.bulk_porosity() : 1.0;
+    particles_.push_back(node.x, node.y, 0.0, 0.0, s * rho0, s * rho0 * particle_volume_, ParticleKind::resin, 0);
+  }
   initial_resin_mass_ = resin_diagnostics(particles_, derived_.model.spacing, rho0, derived_.cavity_area).resin_mass;
   lists_stale_ = true;
+}
+
+void WcsphSolver::refresh_preform() {
+  const Particles& P = particles_;
+  preform_.update(P, preform_fields_);
+  const std::size_t n = P.size();
+  FlowFields& F = fields_;
+  F.porosity_scale.resize(n);
+  F.resistance.resize(n);
+  F.forchheimer.resize(n);
+  const double bulk = preform_.bulk_porosity();
+  const bool smooth = !preform_.uniform();
+#pragma omp parallel for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    // Resin reads the smoothed porosity; walls and buffers their region's (their m = rho* V either way).
+    const double eps = smooth && P.kind[i] == ParticleKind::resin ? smooth_porosity_.at({P.x[i], P.y[i]}) : preform_fields_.porosity[i];
+    F.porosity_scale[i] = eps / bulk;
+    F.resistance[i] = preform_fields_.resistance[i];
+    F.forchheimer[i] = preform_.regions()[preform_fields_.region[i]].forchheimer_coefficient;
+  }
 }
 
 nlohmann::json WcsphSolver::summary_json() const {

@@ -13,6 +13,8 @@
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "physics/flow_fields.hpp"
+#include "physics/particle_preform.hpp"
+#include "physics/porosity_scale.hpp"
 #include "solvers/derived_parameters.hpp"
 #include "solvers/fill_solver.hpp"
 #include "sph/kernel.hpp"
@@ -54,11 +56,19 @@ class WcsphSolver final : public FillSolver {
   void rebuild_neighbours();
   void build_lists();  // from rebuild_x_, rebuild_y_
   void evaluate_rates();  // accelerations and density rates of the current state into fields_
+  // Zoned or anisotropic preforms: each particle's region and its numbers into fields_ (walls keep
+  // theirs), so that the terms read s = eps / eps_bulk, the resistance and the Forchheimer coefficient.
+  void refresh_preform();
   void handle_inflow_outflow();
 
   Mold mold_;
   DerivedParameters derived_;
   Kernel kernel_;
+  ParticlePreform preform_;
+  ParticlePreformFields preform_fields_;
+  bool porous_ = false;  // zones or an anisotropic preform: per-particle preform in fields_
+  SmoothPorosity smooth_porosity_;  // zoned preforms: the porosity the resin reads
+  bool porosity_varies_ = false;    // a zone's porosity differs from the bulk's
   std::unique_ptr<GateInflow> inflow_;
   AirLattice air_;
   Particles particles_;  // walls first (never moved or removed), then gate buffer and resin

@@ -18,6 +18,13 @@ DarcyFillSettings settings_from_case(const Case& c) {
   DarcyFillSettings s;
   s.porosity = c.preform.porosity;
   s.permeability = c.preform.permeability;
+  // An orthotropic preform along the lattice's axes (the oracle has no off-diagonal terms).
+  if (!c.preform.isotropic()) {
+    const double a = std::remainder(c.preform.angle_deg, 180.0);
+    if (a == 0.0) s.permeability_y = c.preform.permeability_2;
+    else if (std::abs(a) == 90.0) { s.permeability = c.preform.permeability_2; s.permeability_y = c.preform.permeability; }
+    else throw std::invalid_argument("DarcyFillOracle: anisotropy only along the lattice's axes");
+  }
   s.viscosity = c.resin.viscosity;
   s.front_pressure = case_capillary_pressure(c);
   s.spacing = c.sph.spacing;
@@ -71,8 +78,8 @@ DarcyFillOracle::DarcyFillOracle(const Mold& mold, DarcyFillSettings settings)
         neighbours_[c][d] = found->second;
         continue;
       }
-      if (const int g = mold.gate_region(q, dx); g >= 0) openings_.push_back({static_cast<int>(c), g});
-      else if (const int v = mold.vent_region(q, dx); v >= 0) openings_.push_back({static_cast<int>(c), -1 - v});
+      if (const int g = mold.gate_region(q, dx); g >= 0) openings_.push_back({static_cast<int>(c), g, d});
+      else if (const int v = mold.vent_region(q, dx); v >= 0) openings_.push_back({static_cast<int>(c), -1 - v, d});
     }
   }
   fill_.assign(centres_.size(), 0.0);
@@ -95,8 +102,13 @@ void DarcyFillOracle::run_until(double time) {
 }
 
 
+double DarcyFillOracle::conductance(int direction) const {
+  const double k = direction >= 2 && settings_.permeability_y > 0.0 ? settings_.permeability_y : settings_.permeability;
+  return k / settings_.viscosity;
+}
+
 void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
-  const double G = settings_.permeability / settings_.viscosity, p_front = settings_.front_pressure;
+  const double p_front = settings_.front_pressure;
   std::vector<int> unknown(centres_.size(), -1);
   int n = 0;
   for (std::size_t c = 0; c < centres_.size(); ++c)
@@ -108,7 +120,9 @@ void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
   for (std::size_t c = 0; c < centres_.size(); ++c) {
     const int row = unknown[c];
     if (row < 0) continue;
-    for (int nb : neighbours_[c]) {
+    for (int d = 0; d < 4; ++d) {
+      const int nb = neighbours_[c][d];
+      const double G = conductance(d);
       if (nb < 0) continue;
       if (unknown[nb] >= 0) {
         entries.emplace_back(row, row, G);
@@ -126,7 +140,7 @@ void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
     if (f.opening >= 0 && !settings_.pressure_driven[f.opening]) {
       rhs[row] += gate_face_flux_[f.opening];
     } else {  // p given on the face, half a cell from the centre
-      const double p = f.opening >= 0 ? settings_.gate_values[f.opening] : 0.0;
+      const double p = f.opening >= 0 ? settings_.gate_values[f.opening] : 0.0, G = conductance(f.direction);
       entries.emplace_back(row, row, 2 * G);
       rhs[row] += 2 * G * p;
     }
@@ -141,17 +155,20 @@ void DarcyFillOracle::solve_pressure(const std::vector<double>& front_fill) {
 }
 
 double DarcyFillOracle::rates(const std::vector<double>& front_fill, std::vector<double>& inflow) const {
-  const double G = settings_.permeability / settings_.viscosity, p_front = settings_.front_pressure;
+  const double p_front = settings_.front_pressure;
   inflow.assign(centres_.size(), 0.0);
   for (std::size_t c = 0; c < centres_.size(); ++c) {
     if (fill_[c] < kFull) continue;
-    for (int nb : neighbours_[c])
+    for (int d = 0; d < 4; ++d) {
+      const int nb = neighbours_[c][d];
       if (nb >= 0 && fill_[nb] < kFull)
-        inflow[nb] += std::max(0.0, front_conductance(G, front_fill[nb]) * (pressure_[c] - p_front));
+        inflow[nb] += std::max(0.0, front_conductance(conductance(d), front_fill[nb]) * (pressure_[c] - p_front));
+    }
   }
   double vent_rate = 0.0;
   for (const Face& f : openings_) {
     const bool is_full = fill_[f.cell] >= kFull;
+    const double G = conductance(f.direction);
     if (f.opening < 0) {
       if (is_full) vent_rate += std::max(0.0, 2 * G * pressure_[f.cell]);
       continue;
@@ -206,10 +223,10 @@ void DarcyFillOracle::step(double max_dt) {
 }
 
 void DarcyFillOracle::update_gate_pressures() {
-  const double G = settings_.permeability / settings_.viscosity;
   std::vector<double> sum(mold_.gates().size(), 0.0);
   for (const Face& f : openings_) {
     if (f.opening < 0) continue;
+    const double G = conductance(f.direction);
     const auto g = static_cast<std::size_t>(f.opening);
     // a constant-rate gate: the face's flux carried over the half cell to the gate line
     sum[g] += settings_.pressure_driven[g] ? settings_.gate_values[g] : pressure_[f.cell] + gate_face_flux_[g] / (2 * G);

@@ -23,7 +23,10 @@ namespace lcmsph::oracle {
 
 struct DarcyFillSettings {
   double porosity = 0.5;
-  double permeability = 1e-9;       // m^2
+  double permeability = 1e-9;       // m^2 (along x)
+  // Along y when it differs: an orthotropic preform with its principal axes on the lattice's (the
+  // five-point scheme is then exact for the diagonal tensor). 0: isotropic.
+  double permeability_y = 0.0;
   double viscosity = 0.1;           // Pa s
   double front_pressure = 0.0;      // p_c, Pa
   double spacing = 1e-3;            // cell size, m
@@ -62,7 +65,9 @@ class DarcyFillOracle {
  private:
   struct Face {                     // a cell face on the boundary that is a gate or a vent
     int cell, opening;              // opening: gate index, or -1 - vent index
+    int direction;                  // 0, 1: faces across x; 2, 3: across y
   };
+  double conductance(int direction) const;  // K / mu across a face of that direction
   // Pressures of the full cells, with the front cells' conductances taken at fill `front_fill`.
   void solve_pressure(const std::vector<double>& front_fill);
   // Resin inflow rate into each cell that is not full (from the current pressures); returns the rate

@@ -414,7 +414,8 @@ const std::vector<MalformedLine> kMalformedLines = {
      "(-9.81)"},
     {"[[vent]]", "[vent]", "case.toml:{}: key 'vent': expected an array of tables [[vent]], found a table"},
     {"permeability = 1e-9", "permeability = [[1e-9, 0.0], [0.0, 1e-9]]",
-     "case.toml:{}: key 'preform.permeability': a permeability tensor (array) is not supported yet"},
+     "case.toml:{}: key 'preform.permeability': give K1 in m^2 as one number, and K2 and the angle of K1 as "
+     "permeability_2 and angle (degrees from x)"},
     // points and polygons
     {"from = [0.0, 0.0]", "from = [0.0, 0.0, 0.0]",
      "case.toml:{}: key 'gate.inlet.from': expected a point [x, y], found an array of 3 elements"},

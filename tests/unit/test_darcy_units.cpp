@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <tuple>
 
 #include "boundary/air_lattice.hpp"
 #include "boundary/darcy_ghosts.hpp"
@@ -11,6 +13,7 @@
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
 #include "physics/darcy_pressure_system.hpp"
+#include "physics/directional_mobility.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
@@ -80,7 +83,7 @@ TEST(DarcyLaplacian, ConductancesGiveTheLaplacianOfAQuadraticField) {
   const double k = 1e-8;  // K / mu, m^2 / (Pa s)
   std::vector<double> volume, g;
   laplacian_volumes(P, p.lists, p.kernels, kernel.value(0.0), lattice_kernel_sum(kernel, kDx), volume);
-  pair_conductances(P, p.lists, p.kernels, std::vector<double>(P.size(), k), volume,
+  pair_conductances(P, p.lists, p.kernels, std::vector<double>(P.size(), k), {}, {}, volume,
                     laplacian_normalisation(kernel, kDx), g);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!interior(P, i, 20, 1.0, kernel)) continue;
@@ -93,6 +96,64 @@ TEST(DarcyLaplacian, ConductancesGiveTheLaplacianOfAQuadraticField) {
     EXPECT_NEAR(lx, 2.0 * k * volume[i], 1e-9 * 2.0 * k * volume[i]);
     EXPECT_NEAR(ly, 2.0 * k * volume[i], 1e-9 * 2.0 * k * volume[i]);
   }
+}
+
+// With a tensor mobility the pair conductances, with the lattice-calibrated directional weights, give
+// div(k grad p) = k : H for the quadratic p = x.H.x / 2: p = x^2 gives 2 k_xx, y^2 gives 2 k_yy and
+// xy gives 2 k_xy. The continuum's weight B = (det k)^(1/4) k^-1 alone is off by up to 16 % (4:1).
+TEST(DarcyLaplacian, AnisotropicConductancesGiveTheTensorLaplacianOfQuadraticFields) {
+  const Kernel kernel(KernelType::quartic, 1.5 * kDx, 2);
+  const Particles P = block(20, 1.0);
+  const Pairs p = pairs(P, kernel);
+  for (const auto& [k1, k2, angle] : {std::tuple{4e-8, 1e-8, 0.0}, {4e-8, 1e-8, 30.0}, {1e-8, 1e-7, 75.0}}) {
+    const Tensor2 k = principal_tensor(k1, k2, angle);
+    const std::optional<Tensor2> B = calibrate_directional_mobility(kernel, kDx, k);
+    ASSERT_TRUE(B.has_value());
+    std::vector<double> volume, g;
+    laplacian_volumes(P, p.lists, p.kernels, kernel.value(0.0), lattice_kernel_sum(kernel, kDx), volume);
+    pair_conductances(P, p.lists, p.kernels, std::vector<double>(P.size(), 0.0), std::vector<Tensor2>(P.size(), *B), {},
+                      volume, laplacian_normalisation(kernel, kDx), g);
+    int checked = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!interior(P, i, 20, 1.0, kernel)) continue;
+      double lxx = 0.0, lyy = 0.0, lxy = 0.0;
+      for (std::uint32_t e = p.lists.offsets[i]; e < p.lists.offsets[i + 1]; ++e) {
+        const std::uint32_t j = p.lists.indices[e];
+        lxx += g[e] * (P.x[j] * P.x[j] - P.x[i] * P.x[i]);
+        lyy += g[e] * (P.y[j] * P.y[j] - P.y[i] * P.y[i]);
+        lxy += g[e] * (P.x[j] * P.y[j] - P.x[i] * P.y[i]);
+      }
+      const double scale = 2.0 * std::max(k.xx, k.yy) * volume[i];
+      EXPECT_NEAR(lxx, 2.0 * k.xx * volume[i], 1e-9 * scale) << angle;
+      EXPECT_NEAR(lyy, 2.0 * k.yy * volume[i], 1e-9 * scale) << angle;
+      EXPECT_NEAR(lxy, 2.0 * k.xy * volume[i], 1e-9 * scale) << angle;
+      ++checked;
+    }
+    EXPECT_GT(checked, 40);
+  }
+}
+
+TEST(DirectionalMobility, IsotropicIsTheInverseSquareRootAndStrongAnisotropyIsRefused) {
+  const Kernel kernel(KernelType::quartic, 1.5 * kDx, 2);
+  const double k = 2e-8;
+  const std::optional<Tensor2> B = calibrate_directional_mobility(kernel, kDx, {k, 0.0, k});
+  ASSERT_TRUE(B.has_value());
+  EXPECT_NEAR(B->xx, 1.0 / std::sqrt(k), 1e-9 / std::sqrt(k));
+  EXPECT_NEAR(B->yy, 1.0 / std::sqrt(k), 1e-9 / std::sqrt(k));
+  EXPECT_NEAR(B->xy, 0.0, 1e-12 / std::sqrt(k));
+  // 10:1 at any angle is reproduced; the uncalibrated continuum weight is far off on the lattice.
+  for (double angle : {0.0, 20.0, 45.0}) {
+    const Tensor2 target = principal_tensor(10 * k, k, angle);
+    const std::optional<Tensor2> calibrated = calibrate_directional_mobility(kernel, kDx, target);
+    ASSERT_TRUE(calibrated.has_value()) << angle;
+    const Tensor2 m = lattice_directional_moment(kernel, kDx, *calibrated);
+    EXPECT_NEAR(m.xx, target.xx, 1e-9 * 10 * k);
+    EXPECT_NEAR(m.xy, target.xy, 1e-9 * 10 * k);
+    EXPECT_NEAR(m.yy, target.yy, 1e-9 * 10 * k);
+  }
+  const Tensor2 continuum = lattice_directional_moment(kernel, kDx, std::pow(10 * k * k, 0.25) * inverse(Tensor2{10 * k, 0.0, k}));
+  EXPECT_GT(continuum.xx, 1.3 * 10 * k);
+  EXPECT_FALSE(calibrate_directional_mobility(kernel, kDx, principal_tensor(200 * k, k, 10.0)).has_value());
 }
 
 // A 3 cm square mold full of resin on its lattice but for the nodes `hole` says are empty.
