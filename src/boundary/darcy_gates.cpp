@@ -20,6 +20,7 @@ DarcyGates::DarcyGates(const std::vector<Opening>& gates, const std::vector<Gate
                        const Lattice& lattice, int layers, const std::vector<GatePreform>& preform,
                        double capillary_pressure)
     : gates_(gates), specs_(specs), preform_(preform), dx_(lattice.spacing) {
+  for (const GateSpec& spec : specs_) state_.push_back({true, spec.drive == GateDrive::velocity ? spec.velocity : spec.pressure});
   for (std::size_t g = 0; g < gates_.size(); ++g) {
     const double porosity = preform_[g].porosity, mobility = preform_[g].mobility;
     const Opening& o = gates_[g];
@@ -49,6 +50,22 @@ DarcyGates::DarcyGates(const std::vector<Opening>& gates, const std::vector<Gate
         c.velocity = c.flux / (porosity * c.width);
       }
       columns_.push_back(c);
+    }
+  }
+}
+
+void DarcyGates::set_state(std::size_t gate, const GateState& state) {
+  state_[gate] = state;
+  for (GateColumn& c : columns_) {
+    if (c.gate != gate) continue;
+    if (specs_[gate].drive == GateDrive::pressure && state.open) {
+      c.pressure = state.value;  // flux and velocity follow from the solve
+    } else if (specs_[gate].drive == GateDrive::velocity) {
+      c.velocity = state.open ? state.value : 0.0;
+      c.flux = preform_[gate].porosity * c.velocity * c.width;
+    } else {  // a closed pressure gate: no flux
+      c.velocity = 0.0;
+      c.flux = 0.0;
     }
   }
 }

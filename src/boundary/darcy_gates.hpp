@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "boundary/gate_schedule.hpp"
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
@@ -78,7 +79,15 @@ class DarcyGates {
   // +0.3 %). Ports (circle gates) are whole circles: nothing to cut.
   void cut_pairs_outside_gates(const Particles& particles, const NeighbourLists& lists,
                                std::vector<double>& conductance) const;
-  bool pressure_driven(std::size_t column) const { return specs_[columns_[column].gate].drive == GateDrive::pressure; }
+  // A pressure gate while it is open (closed, it is a column of zero flux, as a velocity gate is).
+  bool pressure_driven(std::size_t column) const {
+    const std::size_t g = columns_[column].gate;
+    return specs_[g].drive == GateDrive::pressure && state_[g].open;
+  }
+  // Opens, closes or re-drives gate g (the schedule of boundary/gate_schedule): a velocity gate's
+  // columns take the velocity (0 closed) and the flux eps U w; a pressure gate's the pressure.
+  void set_state(std::size_t gate, const GateState& state);
+  bool open(std::size_t gate) const { return state_[gate].open; }
   const GateSpec& spec(std::size_t column) const { return specs_[columns_[column].gate]; }
   const Opening& opening(std::size_t column) const { return gates_[columns_[column].gate]; }
 
@@ -99,6 +108,7 @@ class DarcyGates {
   std::vector<GateColumn> columns_;
   std::vector<int> layers_;  // per gate (a small hole holds fewer rings)
   std::vector<GatePreform> preform_;  // per gate
+  std::vector<GateState> state_;      // per gate
   double dx_;
 };
 

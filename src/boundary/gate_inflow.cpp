@@ -108,6 +108,18 @@ std::vector<double> GateInflow::gate_pressures(const Particles& P, const Kernel&
   return result;
 }
 
+void GateInflow::set_velocity(std::size_t gate, double velocity, Particles& P) {
+  GateBuffer& b = gates_[gate];
+  if (b.velocity == velocity) return;
+  b.velocity = velocity;
+  const Vec2 v = velocity * b.opening.inward_normal;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == ParticleKind::inlet && static_cast<std::size_t>(P.tag[i]) == gate) {
+      P.vx[i] = v.x;
+      P.vy[i] = v.y;
+    }
+}
+
 double GateInflow::volume_rate() const {
   double rate = 0.0;
   for (const GateBuffer& b : gates_) rate += b.velocity * b.opening.width;

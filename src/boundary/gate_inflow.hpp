@@ -52,6 +52,8 @@ class GateInflow {
                                      const ModelParameters& model, const FlowFields* porous = nullptr) const;
 
   const std::vector<GateBuffer>& gates() const { return gates_; }
+  // The gate's infusion velocity from now on (0: closed), for it and its buffer particles.
+  void set_velocity(std::size_t gate, double velocity, Particles& particles);
   double volume_rate() const;  // sum over gates of U w: the rate at which the wetted area grows
   double particle_volume(std::size_t gate) const { return gates_[gate].row_spacing * lattice_.spacing; }
 

@@ -103,7 +103,17 @@ struct GateSpec {
                                            // MoldGeometry::circle_holes), a central injection port
   GateDrive drive = GateDrive::velocity;
   double velocity = 0.0;                   // m/s, interstitial velocity normal to the gate, into the mold
-  double pressure = 0.0;                   // Pa relative to ambient, for drive == pressure
+                                           // (the largest of a ramp)
+  double pressure = 0.0;                   // Pa relative to ambient, for drive == pressure (the largest
+                                           // of a ramp)
+  // A ramp of the drive: (time s, velocity m/s or pressure Pa), times increasing, linear between them
+  // and held beyond the ends; empty: the constant velocity or pressure above.
+  std::vector<Vec2> ramp = {};
+  // When the gate opens and closes (sequential injection): at a time, or when resin first reaches a
+  // named [[sensor]] ("" for none). Without either it is open from the start; without a close it
+  // stays open. A closed gate is a wall.
+  std::optional<double> open_at = {}, close_at = {};  // s
+  std::string open_when = {}, close_when = {};        // sensor names
 };
 
 struct VentSpec {

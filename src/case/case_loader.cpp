@@ -99,6 +99,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.gates = std::move(openings.gates);
   result.vents = std::move(openings.vents);
   result.sensors = case_detail::read_sensors(root);
+  case_detail::check_gate_sensors(root, result.gates, result.sensors);
   result.output = case_detail::read_output(root.table("output"));
   return result;
 }

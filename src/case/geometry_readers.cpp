@@ -134,6 +134,40 @@ void read_gate_place(const TableReader& gate, const GateContext& context, GateSp
 }
 
 // How the resin is driven in: exactly one of a constant velocity or a constant pressure.
+// A drive: one number (> 0), or a ramp [[t, value], ...] (at least 2 points, times >= 0 and increasing,
+// values >= 0, some > 0). Returns the number, or the ramp's largest value.
+double read_drive_value(const TableReader& gate, const char* key, std::vector<Vec2>& ramp) {
+  const TomlValue* value = gate.find(key);
+  if (value == nullptr || !value->is_array()) return gate.number(key, Interval::positive());
+  ramp = gate.points(key, 2);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < ramp.size(); ++i) {
+    if (ramp[i].x < 0.0 || (i > 0 && !(ramp[i].x > ramp[i - 1].x)))
+      gate.fail(key, fmt::format("a ramp [[time, value], ...] needs times >= 0 that increase; point {} has t = {:g}",
+                                 i + 1, ramp[i].x));
+    if (ramp[i].y < 0.0)
+      gate.fail(key, fmt::format("a ramp's values must be >= 0; point {} has {:g}", i + 1, ramp[i].y));
+    largest = std::max(largest, ramp[i].y);
+  }
+  if (!(largest > 0.0)) gate.fail(key, "a ramp must rise above 0 somewhere");
+  return largest;
+}
+
+// When the gate opens and closes: at a time or when a sensor is first wetted, not both.
+void read_gate_schedule(const TableReader& gate, GateSpec& spec) {
+  for (const char* event : {"open", "close"}) {
+    const std::string at = std::string(event) + "_at", when = std::string(event) + "_when";
+    if (gate.find(at) && gate.find(when))
+      gate.fail(when, fmt::format("give {} (a time) or {} (a sensor's name), not both", at, when));
+    std::optional<double>& time = event[0] == 'o' ? spec.open_at : spec.close_at;
+    std::string& sensor = event[0] == 'o' ? spec.open_when : spec.close_when;
+    time = gate.optional_number(at, Interval::non_negative());
+    if (gate.find(when)) sensor = gate.string(when);
+  }
+  if (spec.open_at && spec.close_at && !(*spec.close_at > *spec.open_at))
+    gate.fail("close_at", fmt::format("must be > open_at ({:g} s), got {:g}", *spec.open_at, *spec.close_at));
+}
+
 void read_gate_drive(const TableReader& gate, const GateContext& context, GateSpec& spec) {
   const bool has_velocity = gate.find("velocity") != nullptr;
   const bool has_pressure = gate.find("pressure") != nullptr;
@@ -147,11 +181,11 @@ void read_gate_drive(const TableReader& gate, const GateContext& context, GateSp
                             "pressure (Pa relative to ambient, a constant-pressure gate)");
     }
     spec.drive = GateDrive::velocity;
-    spec.velocity = gate.number("velocity", Interval::positive());
+    spec.velocity = read_drive_value(gate, "velocity", spec.ramp);
     return;
   }
   spec.drive = GateDrive::pressure;
-  spec.pressure = gate.number("pressure", Interval::positive());
+  spec.pressure = read_drive_value(gate, "pressure", spec.ramp);
   if (context.solver == "wcsph") {
     gate.fail("pressure", "pressure-driven gates need simulation.solver = \"darcy\" (the weakly compressible "
                           "solver has constant-velocity gates on the outline only)");
@@ -171,6 +205,7 @@ GateSpec read_gate(const TableReader& entry, const GateContext& context, std::se
   spec.name = read_unique_name(gate, names_taken);
   read_gate_place(gate, context, spec);
   read_gate_drive(gate, context, spec);
+  read_gate_schedule(gate, spec);
   return spec;
 }
 
@@ -233,6 +268,20 @@ std::vector<SensorSpec> read_sensors(const TableReader& root) {
     sensors.push_back(std::move(spec));
   }
   return sensors;
+}
+
+void check_gate_sensors(const TableReader& root, const std::vector<GateSpec>& gates, const std::vector<SensorSpec>& sensors) {
+  std::vector<std::string> names;
+  for (const SensorSpec& s : sensors) names.push_back(s.name);
+  const std::vector<TableReader> entries = root.array_of_tables("gate");
+  for (std::size_t g = 0; g < gates.size() && g < entries.size(); ++g) {
+    const TableReader gate = labelled_by_name(entries[g], "gate");
+    for (const char* key : {"open_when", "close_when"}) {
+      const std::string& name = key[0] == 'o' ? gates[g].open_when : gates[g].close_when;
+      if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) continue;
+      gate.fail(key, fmt::format("no [[sensor]] named '{}'{}", name, did_you_mean(name, names)));
+    }
+  }
 }
 
 std::vector<ZoneSpec> read_zones(const TableReader& root, const PreformProperties& bulk) {

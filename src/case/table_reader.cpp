@@ -253,15 +253,17 @@ Vec2 TableReader::point_or(std::string_view key, Vec2 fallback) const {
   return find(key) ? point(key) : fallback;
 }
 
-std::vector<Vec2> TableReader::polygon(std::string_view key) const {
+std::vector<Vec2> TableReader::polygon(std::string_view key) const { return points(key, 3); }
+
+std::vector<Vec2> TableReader::points(std::string_view key, std::size_t min_points) const {
   const TomlValue& value = require(key);
   if (!value.is_array()) {
     fail(key, "expected an array of points [[x, y], ...], found " + describe_value(value));
   }
-  constexpr std::size_t min_points = 3;
   const TomlArray& elements = value.as_array();
   if (elements.size() < min_points) {
-    fail(key, fmt::format("a polygon needs at least {} points, found {}", min_points, elements.size()));
+    fail(key, fmt::format("{} needs at least {} points, found {}", min_points == 3 ? "a polygon" : "a table",
+                          min_points, elements.size()));
   }
   std::vector<Vec2> points;
   for (std::size_t i = 0; i < elements.size(); ++i) {

@@ -88,6 +88,7 @@ class TableReader {
   Vec2 point(std::string_view key) const;          // required [x, y]
   Vec2 point_or(std::string_view key, Vec2 fallback) const;
   std::vector<Vec2> polygon(std::string_view key) const;  // required, at least 3 points
+  std::vector<Vec2> points(std::string_view key, std::size_t min_points) const;  // required [[x, y], ...]
 
   template <class T>
   T choice_or(std::string_view key, const std::vector<Choice<T>>& choices, T fallback) const {

@@ -55,7 +55,8 @@ TimeseriesWriter open_series(const Case& c, const std::filesystem::path& dir, St
 
 RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver, StateReader* resume)
     : case_(c), dir_(dir), series_(open_series(c, dir, resume)),
-      fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)) {
+      fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)),
+      sensors_(c.sensors, dir, solver.derived().model.spacing, resume != nullptr) {
   if (c.output.snapshots) {
     create_output_directory(dir / "particles");
     pvd_.emplace(dir / "particles.pvd");
@@ -69,6 +70,7 @@ void RunRecorder::sample(const FillSolver& solver) {
   const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
   fraction_integral_ = integrated_time_ = 0.0;
   series_.append(timeseries_row(d, mean, solver.steps()));
+  sensors_.sample(solver);
   if (d.leaked_particles > leaked_reported_) {
     fmt::print(stderr, "warning: t = {:.4g} s: {} resin particle(s) found outside the cavity away from any "
                "opening and removed (the last at x = {:.5g} m, y = {:.5g} m); the walls did not hold there\n",
@@ -95,6 +97,7 @@ void RunRecorder::snapshot(const FillSolver& solver) {
 void RunRecorder::finish() {
   fill_map_.write_csv(dir_ / "fill_time.csv");
   series_.finish();
+  sensors_.finish();
 }
 
 RunSummary RunRecorder::summary(const FillSolver& solver) const {
@@ -127,6 +130,7 @@ void RunRecorder::save_state(StateWriter& out) {
       out.text(file);
     }
   }
+  sensors_.save_state(out);  // nothing for a case without sensors: its checkpoints are as before
 }
 
 void RunRecorder::load_state(StateReader& in) {  // after open_series read the section and the length
@@ -147,6 +151,7 @@ void RunRecorder::load_state(StateReader& in) {  // after open_series read the s
     list.emplace_back(time, in.text());
   }
   if (pvd_) pvd_->restore_frames(std::move(list));
+  sensors_.load_state(in);
 }
 
 }  // namespace lcmsph

@@ -10,6 +10,7 @@
 #include "case/case.hpp"
 #include "checkpoint/state_stream.hpp"
 #include "output/fill_time_map.hpp"
+#include "output/sensor_recorder.hpp"
 #include "output/summary_writer.hpp"
 #include "output/timeseries_writer.hpp"
 #include "output/vtp_writer.hpp"
@@ -30,12 +31,14 @@ class RunRecorder {
   }
   void sample(const FillSolver& solver);
   void track_fill(const FillSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
+  void track_sensors(const FillSolver& solver) { sensors_.track(solver); }  // every step
   void snapshot(const FillSolver& solver);
   void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name);
 
   // When the run has ended: fill_time.csv, and timeseries.csv under its final name.
   void finish();
   RunSummary summary(const FillSolver& solver) const;
+  const SensorRecorder& sensors() const { return sensors_; }
 
   void save_state(StateWriter& out);  // syncs the time series first: the checkpoint records its length
 
@@ -46,6 +49,7 @@ class RunRecorder {
   std::filesystem::path dir_;
   TimeseriesWriter series_;
   FillTimeMap fill_map_;
+  SensorRecorder sensors_;
   std::optional<PvdCollection> pvd_;
   int snapshots_ = 0;
   double max_density_variation_ = 0.0;

@@ -70,6 +70,7 @@ DarcySolver::DarcySolver(const Case& c)
   const double dx = model.spacing;
   capillary_pressure_ = model.capillary_pressure;
   courant_ = c.darcy.courant;
+  scheduled_gates_ = !gates_are_constant(c.gates);
   for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
   shifting_ = c.darcy.shifting;
   max_time_step_ = c.darcy.max_time_step;
@@ -82,6 +83,7 @@ DarcySolver::DarcySolver(const Case& c)
   for (const Vec2& w : seed_wall_particles(mold_, lattice, derived_.wall_layers))
     particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * dx * dx, ParticleKind::wall, -1);
   preform_.set_walls(particles_, mold_);
+  set_gates(initial_gate_states(c.gates));  // a gate that opens later starts closed
   gates_.seed(particles_, model.rest_density);
   air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
   const std::size_t expected = seed_cavity_nodes(mold_, lattice).size() + particles_.size();
@@ -102,12 +104,25 @@ void DarcySolver::assign_roles() {
                             (P.kind[i] == ParticleKind::air && P.tag[i] == kFillerTag);
     if (takes_part) roles_.unknown[i] = static_cast<int>(u++);
   }
-  // One unknown per constant-velocity column: its pressure at the gate line.
+  // One unknown per constant-velocity column: its pressure at the gate line. A column whose buffer sees
+  // neither resin nor the front's ghosts (a gate opened later, before its first row is in) takes no
+  // part: its flux would go into a cluster of buffer unknowns with no pressure given anywhere.
   const std::vector<GateColumn>& columns = gates_.columns();
+  std::vector<char> column_connected(columns.size(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::inlet) continue;
+    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
+      const ParticleKind other = P.kind[lists_.indices[k]];
+      if (conductance_[k] != 0.0 && (other == ParticleKind::resin || other == ParticleKind::air)) {
+        column_connected[static_cast<std::size_t>(P.tag[i])] = 1;
+        break;
+      }
+    }
+  }
   std::vector<int> column_unknown(columns.size(), -1);
   roles_.source.assign(u, 0.0);
   for (std::size_t k = 0; k < columns.size(); ++k) {
-    if (gates_.pressure_driven(k)) continue;
+    if (gates_.pressure_driven(k) || !column_connected[k]) continue;
     column_unknown[k] = static_cast<int>(u++);
     roles_.source.push_back(columns[k].flux);  // eps U w_col
   }
@@ -127,7 +142,7 @@ void DarcySolver::assign_roles() {
   for (std::size_t k = 0; k < columns.size(); ++k) {
     const std::size_t g = columns[k].gate;
     if (!gates_.pressure_driven(k)) continue;
-    const double steepest = std::max(gates_.spec(k).pressure - capillary_pressure_, 0.0) / model.spacing;
+    const double steepest = std::max(columns[k].pressure - capillary_pressure_, 0.0) / model.spacing;
     const double measured = std::clamp(gate_flux[g] / gate_width[g] / gate_preform_[g].mobility, 0.0, steepest);
     if (gate_slope_[g] < 0.0) gate_slope_[g] = measured;
     else if (k == 0 || columns[k - 1].gate != g) gate_slope_[g] += kGateSlopeRelaxation * (measured - gate_slope_[g]);
@@ -144,6 +159,10 @@ void DarcySolver::assign_roles() {
       const double slope = (gates_.pressure_driven(k) ? gate_slope_[col.gate] : col.flux / col.width / gate_preform_[col.gate].mobility) -
                            dot(rho_g, col.normal);
       roles_.unknown[i] = column_unknown[k];
+      if (!gates_.pressure_driven(k) && column_unknown[k] < 0) {  // not connected yet: the front's pressure
+        roles_.offset[i] = capillary_pressure_;
+        continue;
+      }
       roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
     }
   }
@@ -328,7 +347,10 @@ double DarcySolver::front_speed() const {
 // gate pressure stays within 0.7 % of the finite-volume oracle); C = 0.5 everywhere instead let the
 // 1D front run 2-3 % ahead.
 double DarcySolver::next_time_step(double max_speed, double max_front_speed) const {
-  const double speed = std::max(max_front_speed, 0.5 * std::max(max_speed, gates_.max_velocity()));
+  double speed = std::max(max_front_speed, 0.5 * std::max(max_speed, gates_.max_velocity()));
+  // Gates that open, close or ramp later: the step must not outrun the schedule (a gate ramping up
+  // from rest would otherwise be stepped over in one step to the end time).
+  if (scheduled_gates_) speed = std::max(speed, 0.5 * derived_.max_gate_velocity);
   double dt = speed > 0.0 ? courant_ * kernel_.h() / speed : (max_time_step_ ? *max_time_step_ : 1e-3);
   if (max_time_step_) dt = std::min(dt, *max_time_step_);
   // Land on the end time instead of stepping past it.
@@ -407,6 +429,13 @@ void DarcySolver::step() {
   time_ += dt_;
   ++steps_;
   handle_inflow_outflow();
+}
+
+void DarcySolver::set_gates(const std::vector<GateState>& states) {
+  for (std::size_t g = 0; g < states.size() && g < gates_.gate_count(); ++g) {
+    if (states[g].open && !gates_.open(g)) first_solve_ = true;  // iterate the new resin's ghosts in
+    gates_.set_state(g, states[g]);
+  }
 }
 
 void DarcySolver::refresh_preform() {

@@ -44,6 +44,7 @@ class DarcySolver final : public FillSolver {
   double filled_fraction() const override;
   double output_pressure_datum() const override { return 0.0; }  // pressures are gauge (ambient = 0)
   nlohmann::json summary_json() const override;
+  void set_gates(const std::vector<GateState>& states) override;
   void save_state(StateWriter& out) const override;  // in darcy_solver_state.cpp
   void load_state(StateReader& in) override;
 
@@ -85,6 +86,7 @@ class DarcySolver final : public FillSolver {
   std::vector<Tensor2> shift_anisotropy_;  // per particle k / sqrt(det k) (empty when all are isotropic)
   std::vector<Tensor2> spacing_moment_;  // per particle (empty unless the porosity varies)
   bool porosity_varies_ = false;
+  bool scheduled_gates_ = false;  // some gate opens, closes or ramps (boundary/gate_schedule)
   std::vector<double> conductance_, volume_;
   PressureRoles roles_;
   PressureMatrix matrix_;

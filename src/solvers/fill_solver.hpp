@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "boundary/gate_schedule.hpp"
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "solvers/derived_parameters.hpp"
@@ -60,6 +61,9 @@ class FillSolver {
   virtual double filled_fraction() const = 0;  // the cheap part of diagnostics(), for every step
   // Added to the particles' pressures for output (the solver's pressure datum; 0 for gauge pressures).
   virtual double output_pressure_datum() const = 0;
+  // The gates' states for the coming steps (one per gate, boundary/gate_schedule): open or closed and
+  // the drive's value. Without a call every gate stays open at its constant drive.
+  virtual void set_gates(const std::vector<GateState>& states) = 0;
   // Solver-specific numbers for summary.json (an object).
   virtual nlohmann::json summary_json() const = 0;
 

@@ -109,6 +109,7 @@ RunSummary final_summary(const RunRecorder& recorder, const FillSolver& solver, 
   s.extra = derived_json(solver, wall_s, loop.particle_steps);
   s.extra.update(solver.summary_json());
   s.extra["resumes"] = loop.resumes;
+  if (!recorder.sensors().empty()) s.extra["sensors"] = recorder.sensors().summary_json();
   return s;
 }
 
@@ -186,9 +187,18 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   std::optional<double> fill_time;
   std::string status, message;
   int signal_number = 0;
+  const bool scheduled_gates = !gates_are_constant(c.gates);
   while (status.empty()) {
     loop.particle_steps += static_cast<double>(solver.particles().size());
+    if (scheduled_gates) {
+      const SensorRecorder& sensors = recorder.sensors();
+      auto first_wet = [&](const std::string& name) { return sensors.first_wet(name); };
+      std::vector<GateState> states;
+      for (const GateSpec& g : c.gates) states.push_back(gate_state(g, solver.time(), first_wet));
+      solver.set_gates(states);
+    }
     solver.step();
+    recorder.track_sensors(solver);
     const double t = solver.time();
     const double fraction = solver.filled_fraction();
     recorder.integrate(0.5 * (fraction + loop.previous_fraction), solver.time_step());

@@ -48,6 +48,7 @@ WcsphSolver::WcsphSolver(const Case& c)
   preform_.set_walls(particles_, mold_);
   if (!preform_.uniform()) smooth_porosity_ = SmoothPorosity(preform_.map(), kernel_, dx, mold_.lower(), mold_.upper());
   inflow_->seed(particles_, model.rest_density);
+  set_gates(initial_gate_states(c.gates));  // a gate that opens later starts closed
   if (porous_) {  // rho* = s rho0 and m = rho* V at rest (the buffer's follow its pressure from the first step)
     refresh_preform();
     for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -283,6 +284,11 @@ void WcsphSolver::refresh_preform() {
     F.resistance[i] = preform_fields_.resistance[i];
     F.forchheimer[i] = preform_.regions()[preform_fields_.region[i]].forchheimer_coefficient;
   }
+}
+
+void WcsphSolver::set_gates(const std::vector<GateState>& states) {
+  for (std::size_t g = 0; g < states.size() && g < inflow_->gates().size(); ++g)
+    inflow_->set_velocity(g, states[g].open ? states[g].value : 0.0, particles_);
 }
 
 nlohmann::json WcsphSolver::summary_json() const {

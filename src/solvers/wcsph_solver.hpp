@@ -43,6 +43,7 @@ class WcsphSolver final : public FillSolver {
   double filled_fraction() const override;
   double output_pressure_datum() const override { return derived_.model.pressure_datum; }
   nlohmann::json summary_json() const override;
+  void set_gates(const std::vector<GateState>& states) override;
 
   // Puts resin at rest on every cavity lattice node (a mold already full: benchmarks, and tests of
   // the steady state).

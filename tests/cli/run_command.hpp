@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -94,6 +95,45 @@ inline std::vector<std::string> split_lines(const std::string& text) {
   std::istringstream stream(text);
   for (std::string line; std::getline(stream, line);) lines.push_back(line);
   return lines;
+}
+
+// A CSV file of numbers with a header row.
+inline std::vector<std::string> split_csv_row(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  for (const char c : line) {
+    if (c == ',') {
+      fields.push_back(field);
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  fields.push_back(field);
+  return fields;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+
+  std::size_t column(const std::string& name) const {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  }
+};
+
+// strtod reads "nan" and "inf" as the writer prints them.
+inline Csv read_csv(const std::filesystem::path& file) {
+  Csv csv;
+  const std::vector<std::string> lines = split_lines(read_text(file));
+  if (lines.empty()) return csv;
+  csv.header = split_csv_row(lines.front());
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::vector<double> row;
+    for (const std::string& field : split_csv_row(lines[i])) row.push_back(std::strtod(field.c_str(), nullptr));
+    csv.rows.push_back(row);
+  }
+  return csv;
 }
 
 }  // namespace lcmsph_cli_test

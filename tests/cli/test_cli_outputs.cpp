@@ -20,6 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using lcmsph_cli_test::CommandResult;
+using lcmsph_cli_test::Csv;
+using lcmsph_cli_test::read_csv;
 using lcmsph_cli_test::read_text;
 using lcmsph_cli_test::run_lcmsph;
 using lcmsph_cli_test::split_lines;
@@ -28,44 +30,6 @@ using lcmsph_cli_test::TempDir;
 const std::string kStripShort = std::string(LCMSPH_TEST_DATA) + "/strip_short.toml";
 constexpr double kEndTime = 0.02;         // s, the --set below
 constexpr double kOutputInterval = 0.01;  // s, simulation.output_interval of strip_short.toml
-
-std::vector<std::string> split_csv_row(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  for (const char c : line) {
-    if (c == ',') {
-      fields.push_back(field);
-      field.clear();
-    } else {
-      field += c;
-    }
-  }
-  fields.push_back(field);
-  return fields;
-}
-
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-
-  std::size_t column(const std::string& name) const {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  }
-};
-
-// strtod reads "nan" and "inf" as the writer prints them.
-Csv read_csv(const fs::path& file) {
-  Csv csv;
-  const std::vector<std::string> lines = split_lines(read_text(file));
-  if (lines.empty()) return csv;
-  csv.header = split_csv_row(lines.front());
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    std::vector<double> row;
-    for (const std::string& field : split_csv_row(lines[i])) row.push_back(std::strtod(field.c_str(), nullptr));
-    csv.rows.push_back(row);
-  }
-  return csv;
-}
 
 // The .vtp files a .pvd collection lists, as written (relative to the .pvd's directory).
 std::vector<std::string> pvd_frames(const fs::path& pvd) {

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
@@ -166,7 +167,8 @@ Interruptions expect_resumed_run_identical(const std::string& case_file, const s
   const std::string output = read_text(log);
   EXPECT_NE(output.find("torn"), std::string::npos) << output;
   EXPECT_NE(output.find("using the previous checkpoint"), std::string::npos) << output;
-  for (const char* file : {"timeseries.csv", "fill_time.csv", "particles.pvd"}) {
+  for (const char* file : {"timeseries.csv", "fill_time.csv", "particles.pvd", "sensors.csv"}) {
+    if (std::string(file) == "sensors.csv" && !fs::exists(reference / file)) continue;  // a case without sensors
     const std::string expected = read_text(reference / file);
     EXPECT_FALSE(expected.empty()) << file;
     EXPECT_EQ(read_text(interrupted / file), expected) << file << " of the resumed run differs";
@@ -180,9 +182,14 @@ Interruptions expect_resumed_run_identical(const std::string& case_file, const s
 }
 
 TEST(Resume, DarcyCase1KilledAndResumedIsBitIdentical) {
+  // Case 1 with two sensors, so that sensors.csv and the first-wet times are continued too.
+  TempDir cases;
+  const fs::path case_file = cases.path() / "case1_sensors.toml";
+  std::ofstream(case_file) << read_text(fs::path(LCMSPH_EXAMPLES) / "darcy/case1_single_gate.toml")
+                           << "\n[[sensor]]\nname = \"near\"\nat = [0.04, 0.02]\n"
+                           << "\n[[sensor]]\nname = \"corner\"\nat = [0.075, 0.004]\n";
   const Interruptions seen = expect_resumed_run_identical(
-      std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml",
-      {"simulation.end_time=3.0", "output.checkpoint_interval=0.1"}, 30);
+      case_file.string(), {"simulation.end_time=3.0", "output.checkpoint_interval=0.1"}, 30);
   std::printf("Darcy case 1: survived %d kill -9, %d SIGINT, %d SIGTERM, %d torn checkpoint\n", seen.kills,
               seen.sigints, seen.sigterms, seen.torn);
 }

@@ -1,4 +1,5 @@
-"""Drawing helpers shared by the figures: the mold in centimetres, gates, vents, file output."""
+"""Drawing helpers shared by the figures: the mold in centimetres, gates, vents, preform zones,
+sensors, file output."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import matplotlib.patheffects as patheffects  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
@@ -18,36 +20,91 @@ KPA = 1e-3  # pascals -> kilopascals
 DPI = 150
 GATE_COLOUR = "#d62728"
 VENT_COLOUR = "#1f4fd6"
+ZONE_COLOUR = "#00c8f0"  # cyan: apart from viridis, dry-spot pink, gates, vents, the first runs
 RUN_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                "#7f7f7f", "#bcbd22", "#17becf"]
 GATE_STYLES = ["-", "--", ":", "-."]
 
 
 def draw_mold(ax, mold: Mold, openings: bool = True, lw: float = 1.0, zorder: float = 3):
-    """Outline and holes as black lines, gates (thick red) and vents (thick blue). Returns the
-    legend handles for what was drawn."""
+    """Outline and holes as black lines, preform zones (thin dashed cyan, named), gates (thick
+    red), vents (thick blue) and sensors (small named diamonds). Returns the legend handles for
+    what was drawn."""
     o = mold.closed_outline() * CM
     ax.plot(o[:, 0], o[:, 1], color="black", lw=lw, zorder=zorder)
     for hole in mold.holes:
         b = hole.boundary() * CM
         ax.plot(b[:, 0], b[:, 1], color="black", lw=lw, zorder=zorder)
     handles = [Line2D([], [], color="black", lw=lw, label="mold wall")]
-    if not openings:
-        return handles
+    if mold.zones:
+        handles.append(draw_zones(ax, mold, zorder=zorder - 0.5))
+    if openings:
+        handles += draw_openings(ax, mold, zorder + 1)
+    if mold.sensors:
+        handles.append(draw_sensors(ax, mold, zorder=zorder + 2))
+    return handles
+
+
+def draw_openings(ax, mold: Mold, zorder: float = 4) -> list[Line2D]:
+    """Gates as thick red and vents as thick blue segments (or rings round a hole). Returns a
+    legend handle for the gates and one for the vents, where there are any."""
+    handles = []
     for kind, items, colour in (("gate", mold.gates, GATE_COLOUR), ("vent", mold.vents,
                                                                      VENT_COLOUR)):
         for op in items:
             if op.ring is not None:
-                ax.plot(op.ring[:, 0] * CM, op.ring[:, 1] * CM, color=colour, lw=4, zorder=zorder + 1)
+                ax.plot(op.ring[:, 0] * CM, op.ring[:, 1] * CM, color=colour, lw=4, zorder=zorder)
                 continue
             seg = [op.start * CM, op.end * CM]
             ax.plot([seg[0][0], seg[1][0]], [seg[0][1], seg[1][1]], color=colour, lw=4,
-                    solid_capstyle="butt", zorder=zorder + 1)
+                    solid_capstyle="butt", zorder=zorder)
         if items:
             names = ", ".join(op.name for op in items)
             plural = "s" if len(items) > 1 else ""
             handles.append(Line2D([], [], color=colour, lw=4, label=f"{kind}{plural} ({names})"))
     return handles
+
+
+SENSOR_MARKER = {"marker": "D", "ms": 5, "mfc": "white", "mec": "black", "mew": 1.0}
+
+
+def draw_sensors(ax, mold: Mold, zorder: float = 5):
+    """Each sensor as a small white diamond edged in black, its name in small text on the side
+    towards the middle of the mold (so that it stays inside the axes). Returns the legend
+    handle, which lists the sensors."""
+    xmin, xmax, _, _ = mold.bbox()
+    for sensor in mold.sensors:
+        x, y = sensor.at * CM
+        ax.plot([x], [y], ls="", zorder=zorder, **SENSOR_MARKER)
+        left = sensor.at[0] > 0.5 * (xmin + xmax)
+        ax.annotate(sensor.name, (x, y), xytext=(-5 if left else 5, 0),
+                    textcoords="offset points", ha="right" if left else "left", va="center",
+                    fontsize=7, zorder=zorder + 0.1, annotation_clip=True,
+                    path_effects=[patheffects.withStroke(linewidth=2, foreground="white")])
+    names = ", ".join(s.name for s in mold.sensors)
+    plural = "s" if len(mold.sensors) > 1 else ""
+    return Line2D([], [], ls="", label=f"sensor{plural} ({names})", **SENSOR_MARKER)
+
+
+def draw_zones(ax, mold: Mold, lw: float = 0.9, zorder: float = 2.5):
+    """Each zone's outline and holes as a thin dashed line, clipped to the axes and leaving their
+    limits alone (zones may reach past the mold), and its name at the centroid of its part inside
+    the mold. Returns the legend handle, which lists the zones with their preform numbers."""
+    for zone in mold.zones:
+        for b in zone.boundaries():
+            # added as a bare artist, so that the data limits (autoscaling) never see it
+            ax.add_artist(Line2D(b[:, 0] * CM, b[:, 1] * CM, color=ZONE_COLOUR, lw=lw,
+                                 ls=(0, (4, 2)), transform=ax.transData, clip_on=True,
+                                 zorder=zorder))
+        anchor = mold.zone_anchor(zone)
+        if anchor is not None:
+            ax.text(anchor[0] * CM, anchor[1] * CM, zone.name, color=ZONE_COLOUR, fontsize=7,
+                    ha="center", va="center", clip_on=True, zorder=zorder + 0.4,
+                    path_effects=[patheffects.withStroke(linewidth=2, foreground="white")])
+    entries = "; ".join(f"{z.name}: {z.label}" if z.label else z.name for z in mold.zones)
+    plural = "s" if len(mold.zones) > 1 else ""
+    return Line2D([], [], color=ZONE_COLOUR, lw=lw, ls=(0, (4, 2)),
+                  label=f"zone{plural} ({entries})")
 
 
 def mold_axes(ax, mold: Mold, margin: float = 0.04, labels: bool = True):

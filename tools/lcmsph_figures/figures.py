@@ -1,4 +1,5 @@
-"""The figures of one run: snapshots, wetted fraction, gate pressure, fill-time map.
+"""The figures of one run: snapshots, wetted fraction, gate pressure, sensor pressure,
+fill-time map.
 
 Each plot_* function writes one PNG and returns its path, or returns None and appends a line to
 `notes` when the run lacks what the figure needs.
@@ -17,8 +18,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
-from .drawing import (CM, KPA, draw_mold, legend_columns, mold_aspect, mold_axes, plt,
-                      points_per_metre, save)
+from .drawing import (CM, KPA, RUN_COLOURS, draw_mold, legend_columns, mold_aspect, mold_axes,
+                      plt, points_per_metre, save)
 from .fill_map import NotALatticeError, dry_time, lattice_map
 from .run_data import RunData, SnapshotFrame
 from .vtp import RESIN, WALL
@@ -226,6 +227,46 @@ def plot_gate_pressure(run: RunData, path: Path, title: str, notes: list[str]) -
     return save(fig, path)
 
 
+def plot_sensors(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+    """Each sensor's pressure against time, with a marker where resin first reached it."""
+    if run.sensor_series is None:
+        return None  # a case without [[sensor]] tables: nothing to say
+    sensors = run.sensor_pressures()
+    if not sensors:
+        notes.append(f"{run.sensor_path}: no p_<sensor>_Pa columns: skipped {path.name}")
+        return None
+    t = run.sensor_time
+    fig, ax = plt.subplots(figsize=(7.0, 4.5), layout="constrained")
+    wetted = False
+    for k, (name, p) in enumerate(sensors):
+        colour = RUN_COLOURS[k % len(RUN_COLOURS)]
+        t_wet = run.sensor_first_wet(name)
+        when = "never wetted" if t_wet is None else f"wet at t = {fmt_time(t_wet)} s"
+        ax.plot(t, p * KPA, color=colour, lw=1.6, label=f"{name}: {when}")
+        if t_wet is not None:
+            wetted = True
+            ax.plot([t_wet], [_pressure_at(t, p, t_wet) * KPA], ls="", marker="o", ms=6,
+                    color=colour, mec="black", mew=0.8, zorder=5, clip_on=False)
+    handles, _ = ax.get_legend_handles_labels()
+    if wetted:
+        handles.append(Line2D([], [], ls="", marker="o", ms=6, color="white", mec="black",
+                              mew=0.8, label="first wetted"))
+    ax.set_xlim(0, float(np.nanmax(t)) if np.isfinite(t).any() else 1.0)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("pressure at the sensor relative to ambient (kPa)")
+    ax.grid(alpha=0.3)
+    ax.legend(handles=handles, loc="best", fontsize=9, title="sensor", title_fontsize=9)
+    ax.set_title(f"{title}: sensor pressure")
+    return save(fig, path)
+
+
+def _pressure_at(t: np.ndarray, p: np.ndarray, when: float) -> float:
+    """p at time `when`, interpolated between its finite samples (the nearest one outside
+    them); 0 (ambient, the front's pressure) when it has none."""
+    ok = np.isfinite(t) & np.isfinite(p)
+    return float(np.interp(when, t[ok], p[ok])) if ok.any() else 0.0
+
+
 def contour_levels(tmax: float, nbins: int = 8) -> np.ndarray:
     """Regular fill-time contour levels in (0, tmax), none hugging tmax (the last wetting)."""
     levels = MaxNLocator(nbins=nbins, steps=[1, 2, 2.5, 5, 10]).tick_values(0.0, tmax)
@@ -313,6 +354,7 @@ def plot_run(run: RunData, fig_dir: Path, title: str | None = None) -> tuple[lis
     for name, fn in (("snapshots.png", plot_snapshots), ("wetted_fraction.png",
                                                           plot_wetted_fraction),
                      ("gate_pressure.png", plot_gate_pressure),
+                     ("sensors.png", plot_sensors),
                      ("fill_time_map.png", plot_fill_time_map)):
         out = fn(run, fig_dir / name, title, notes)
         if out is not None:

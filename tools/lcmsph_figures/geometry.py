@@ -1,7 +1,9 @@
-"""The mold of a case as plain geometry: the outline, the holes, the gates and the vents.
+"""The mold of a case as plain geometry: the outline, the holes, the gates, the vents, the
+preform zones and the sensors.
 
-Built from the `[mold]`, `[[gate]]` and `[[vent]]` tables of a run's case.toml (all lengths in
-metres). Used for drawing and for the directions and distances the comparison figures need.
+Built from the `[mold]`, `[[gate]]`, `[[vent]]`, `[[zone]]` and `[[sensor]]` tables of a run's
+case.toml (all lengths in metres). Used for drawing and for the directions and distances the
+comparison figures need.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from matplotlib.path import Path as MplPath
 
 
 class CaseGeometryError(ValueError):
-    """The case's mold, gates or vents are not laid out as expected."""
+    """The case's mold, gates, vents, zones or sensors are not laid out as expected."""
 
 
 @dataclass
@@ -77,11 +79,44 @@ class Hole:
 
 
 @dataclass
+class Zone:
+    """A preform zone: a polygon (it may reach past the mold) less its holes, with its own preform
+    numbers; where zones overlap the later one wins."""
+
+    name: str
+    points: np.ndarray  # (n, 2) m, not closed
+    holes: list[np.ndarray] = field(default_factory=list)  # (n, 2) m each, not closed
+    label: str = ""  # the preform numbers it sets, e.g. "eps 0.4, K 2e-10 m²"
+
+    def boundaries(self) -> list[np.ndarray]:
+        """Closed polylines of the outline and of each hole, m."""
+        return [np.vstack([p, p[:1]]) for p in [self.points] + self.holes]
+
+    def contains(self, xy: np.ndarray) -> np.ndarray:
+        """True for the points inside the polygon and outside its holes."""
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        inside = MplPath(self.points).contains_points(xy)
+        for hole in self.holes:
+            inside &= ~MplPath(hole).contains_points(xy)
+        return inside
+
+
+@dataclass
+class Sensor:
+    """A named point of the cavity where the run records pressure and first wetting."""
+
+    name: str
+    at: np.ndarray  # (2,) m
+
+
+@dataclass
 class Mold:
     outline: np.ndarray  # (n, 2) m, not closed
     holes: list[Hole] = field(default_factory=list)
     gates: list[Opening] = field(default_factory=list)
     vents: list[Opening] = field(default_factory=list)
+    zones: list[Zone] = field(default_factory=list)
+    sensors: list[Sensor] = field(default_factory=list)
 
     def closed_outline(self) -> np.ndarray:
         return np.vstack([self.outline, self.outline[:1]])
@@ -105,6 +140,33 @@ class Mold:
         for hole in self.holes:
             inside &= ~hole.contains(xy)
         return inside
+
+    def zone_anchor(self, zone: Zone, samples: int = 200) -> np.ndarray | None:
+        """A point for the zone's name: the centroid of the part of the zone inside the mold, or,
+        where that falls outside the part or near its edge (a bent zone, one with a hole), the
+        point of the part nearest to it among those at least half the part's greatest depth from
+        its edge. None when the zone does not reach into the mold. Sampled on a grid of square
+        cells."""
+        xmin, xmax, ymin, ymax = self.bbox()
+        lo = np.maximum(zone.points.min(axis=0), [xmin, ymin])
+        hi = np.minimum(zone.points.max(axis=0), [xmax, ymax])
+        if np.any(hi <= lo):
+            return None
+        h = float(np.max(hi - lo)) / samples
+        n = np.maximum(np.ceil((hi - lo) / h).astype(int), 1)
+        gx, gy = np.meshgrid(lo[0] + (np.arange(n[0]) + 0.5) * (hi[0] - lo[0]) / n[0],
+                             lo[1] + (np.arange(n[1]) + 0.5) * (hi[1] - lo[1]) / n[1])
+        xy = np.column_stack([gx.ravel(), gy.ravel()])
+        part = (zone.contains(xy) & self.contains(xy)).reshape(gx.shape)
+        if not part.any():
+            return None
+        c = xy[part.ravel()].mean(axis=0)
+        depth = _grid_depth(part)
+        deep = (depth >= 0.5 * depth.max()).ravel()
+        if deep[np.argmin(np.hypot(*(xy - c).T))] and zone.contains(c)[0] and self.contains(c)[0]:
+            return c
+        candidates = xy[deep]
+        return candidates[np.argmin(np.hypot(*(candidates - c).T))]
 
     def inward_normal(self, opening: Opening) -> np.ndarray:
         """Unit normal of the opening's segment that points into the outline polygon."""
@@ -144,6 +206,19 @@ def polygon_area(points: np.ndarray) -> float:
     """Signed area (shoelace), positive for counter-clockwise points."""
     x, y = points[:, 0], points[:, 1]
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def _grid_depth(mask: np.ndarray) -> np.ndarray:
+    """For each True cell of a boolean grid, how many 4-neighbour erosions it survives plus one
+    (cells beyond the grid count as False); 0 for False cells."""
+    depth = np.zeros(mask.shape, dtype=int)
+    current = mask.copy()
+    while current.any():
+        depth += current
+        padded = np.pad(current, 1, constant_values=False)
+        current = (current & padded[:-2, 1:-1] & padded[2:, 1:-1] & padded[1:-1, :-2]
+                   & padded[1:-1, 2:])
+    return depth
 
 
 def _ray_polygon_hits(origin, direction, poly):
@@ -218,6 +293,87 @@ def _openings(tables, section: str, named_holes: dict | None = None) -> list[Ope
     return result
 
 
+def _number_text(value: float) -> str:
+    """3 significant digits, exponents without padding: 2e-10, 0.45, 1.5e+03 -> 1.5e3."""
+    text = f"{value:.3g}"
+    if "e" in text:
+        mantissa, exponent = text.split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return text
+
+
+def _zone_label(t: dict, name: str) -> str:
+    """The preform numbers a [[zone]] table sets, as a short text ("" when it sets none)."""
+    numbers = {}
+    for key in ("porosity", "permeability", "permeability_2", "angle", "forchheimer"):
+        if key in t:
+            value = t[key]
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise CaseGeometryError(f"zone '{name}' {key} is not a number")
+            numbers[key] = float(value)
+    parts = []
+    if "porosity" in numbers:
+        parts.append(f"eps {_number_text(numbers['porosity'])}")
+    if "permeability_2" in numbers:
+        k1 = _number_text(numbers["permeability"]) if "permeability" in numbers else "?"
+        angle = f" at {_number_text(numbers['angle'])}°" if "angle" in numbers else ""
+        parts.append(f"K1 {k1}, K2 {_number_text(numbers['permeability_2'])} m²{angle}")
+    elif "permeability" in numbers:
+        parts.append(f"K {_number_text(numbers['permeability'])} m²")
+    if "forchheimer" in numbers:
+        parts.append(f"Forchheimer {_number_text(numbers['forchheimer'])}")
+    return ", ".join(parts)
+
+
+def _zones(tables) -> list[Zone]:
+    """The [[zone]] tables (each with optional [[zone.hole]] tables) as Zones, in case order."""
+    if tables is None:
+        return []
+    if isinstance(tables, dict):
+        tables = [tables]
+    if not isinstance(tables, list):
+        raise CaseGeometryError("[[zone]] is not an array of tables")
+    result = []
+    for i, t in enumerate(tables):
+        if not isinstance(t, dict):
+            raise CaseGeometryError(f"[[zone]] entry {i + 1} is not a table")
+        name = str(t.get("name", f"zone{i + 1}"))
+        if "points" not in t:
+            raise CaseGeometryError(f"zone '{name}' has no points")
+        points = _points(t["points"], f"zone '{name}' points", 3)
+        raw_holes = t.get("hole", [])
+        if isinstance(raw_holes, dict):
+            raw_holes = [raw_holes]
+        if not isinstance(raw_holes, list):
+            raise CaseGeometryError(f"zone '{name}' hole is not an array of tables")
+        holes = []
+        for k, h in enumerate(raw_holes):
+            if not isinstance(h, dict):
+                raise CaseGeometryError(f"zone '{name}' hole entry {k + 1} is not a table")
+            holes.append(_points(h.get("points"), f"zone '{name}' hole {k + 1} points", 3))
+        result.append(Zone(name, points, holes, _zone_label(t, name)))
+    return result
+
+
+def _sensors(tables) -> list[Sensor]:
+    """The [[sensor]] tables as Sensors, in case order."""
+    if tables is None:
+        return []
+    if isinstance(tables, dict):
+        tables = [tables]
+    if not isinstance(tables, list):
+        raise CaseGeometryError("[[sensor]] is not an array of tables")
+    result = []
+    for i, t in enumerate(tables):
+        if not isinstance(t, dict):
+            raise CaseGeometryError(f"[[sensor]] entry {i + 1} is not a table")
+        name = str(t.get("name", f"sensor{i + 1}"))
+        if "at" not in t:
+            raise CaseGeometryError(f"sensor '{name}' has no point at = [x, y]")
+        result.append(Sensor(name, _point(t["at"], f"sensor '{name}' at")))
+    return result
+
+
 def mold_from_case(case: dict) -> Mold:
     """The Mold of a parsed case.toml. Raises CaseGeometryError on a malformed layout."""
     mold = case.get("mold")
@@ -244,4 +400,5 @@ def mold_from_case(case: dict) -> Mold:
         else:
             holes.append(Hole(points=_points(h.get("points"), f"mold.hole {i + 1} points", 3)))
     return Mold(outline, holes, _openings(case.get("gate"), "gate", named_holes),
-                _openings(case.get("vent"), "vent"))
+                _openings(case.get("vent"), "vent"), _zones(case.get("zone")),
+                _sensors(case.get("sensor")))

@@ -5,10 +5,11 @@
     run.series["time_s"], run.series["filled_fraction"]   # numpy arrays keyed by column name
     run.summary["status"], run.case["preform"]["porosity"]
     run.fill_time                                          # FillTimeNodes or None
+    run.sensor_series                                      # sensors.csv columns, or None
     for frame in run.snapshots(): snap = run.load_snapshot(frame)
 
 Every problem with a file raises RunDataError, whose message names the file. Optional files
-that are missing (summary.json, fill_time.csv, the snapshots) are not errors: load_run leaves
+that are missing (summary.json, fill_time.csv, sensors.csv, the snapshots) are not errors: load_run leaves
 the matching attribute empty and adds a line to `run.notes`.
 """
 
@@ -68,6 +69,8 @@ class RunData:
     case: dict  # case.toml
     mold: Mold
     fill_time: FillTimeNodes | None = None
+    sensor_series: dict[str, np.ndarray] | None = None  # sensors.csv columns by name
+    sensor_path: Path | None = None
     notes: list[str] = field(default_factory=list)
     _frames: list[SnapshotFrame] | None = None
 
@@ -97,6 +100,36 @@ class RunData:
             return None
         hit = np.nonzero(np.nan_to_num(v, nan=0.0) > 0.0)[0]
         return float(self.time[hit[0]]) if hit.size else None
+
+    # ---- sensors ------------------------------------------------------------------------------
+
+    @property
+    def sensor_time(self) -> np.ndarray | None:
+        """sensors.csv's time_s, s (None without sensors.csv)."""
+        return None if self.sensor_series is None else self.sensor_series["time_s"]
+
+    def sensor_pressures(self) -> list[tuple[str, np.ndarray]]:
+        """(sensor name, gauge pressure in Pa, nan while dry) for every `p_<name>_Pa` column of
+        sensors.csv, in column order (the order of the [[sensor]] tables); [] without it."""
+        out = []
+        for c in self.sensor_series or {}:
+            m = _GATE_PRESSURE.match(c)
+            if m:
+                out.append((m.group(1), self.sensor_series[c]))
+        return out
+
+    def sensor_first_wet(self, name: str) -> float | None:
+        """When resin first reached the sensor, s: summary.json's sensors.<name>.first_wet_s
+        (null: never), else the first sensors.csv row with wet_<name> = 1; None if never."""
+        entry = (self.summary.get("sensors") or {}).get(name)
+        if isinstance(entry, dict) and "first_wet_s" in entry:
+            t = entry["first_wet_s"]
+            return float(t) if isinstance(t, (int, float)) and math.isfinite(t) else None
+        wet = (self.sensor_series or {}).get(f"wet_{name}")
+        if wet is None:
+            return None
+        hit = np.nonzero(np.nan_to_num(wet, nan=0.0) > 0.5)[0]
+        return float(self.sensor_time[hit[0]]) if hit.size else None
 
     def filled_fraction_at(self, t) -> np.ndarray:
         """filled_fraction interpolated in time."""
@@ -250,9 +283,25 @@ def read_fill_time(path: Path) -> FillTimeNodes:
     return FillTimeNodes(x, y, t, path)
 
 
+def read_sensors(path: Path, notes: list[str]) -> dict[str, np.ndarray]:
+    """sensors.csv: time_s, then p_<name>_Pa and wet_<name> for each sensor."""
+    _, cols = read_csv_columns(path, notes)
+    if "time_s" not in cols:
+        raise RunDataError(f"{path}: no column time_s")
+    return cols
+
+
+def _sensors_path(path: Path) -> Path | None:
+    """sensors.csv, else the sensors.csv.partial of a run that has not ended; None if neither."""
+    for name in ("sensors.csv", "sensors.csv.partial"):
+        if (path / name).is_file():
+            return path / name
+    return None
+
+
 def load_run(path: Path | str) -> RunData:
-    """Read a run directory: timeseries.csv and case.toml (required), summary.json and
-    fill_time.csv (optional). Snapshots are listed and read on demand."""
+    """Read a run directory: timeseries.csv and case.toml (required), summary.json,
+    fill_time.csv and sensors.csv (optional). Snapshots are listed and read on demand."""
     path = Path(path)
     if not path.exists():
         raise RunDataError(f"run directory {path} does not exist")
@@ -288,5 +337,8 @@ def load_run(path: Path | str) -> RunData:
         notes.append(f"no summary.json in {path} (run not finished?)")
     ft_path = path / "fill_time.csv"
     fill_time = read_fill_time(ft_path) if ft_path.is_file() else None
+    sensor_path = _sensors_path(path)
+    sensor_series = read_sensors(sensor_path, notes) if sensor_path else None
     return RunData(path=path, name=path.resolve().name, series=series, columns=columns,
-                   summary=summary, case=case, mold=mold, fill_time=fill_time, notes=notes)
+                   summary=summary, case=case, mold=mold, fill_time=fill_time,
+                   sensor_series=sensor_series, sensor_path=sensor_path, notes=notes)

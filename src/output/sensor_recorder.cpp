@@ -1,0 +1,114 @@
+#include "output/sensor_recorder.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace lcmsph {
+
+namespace {
+
+std::vector<std::string> sensor_columns(const std::vector<SensorSpec>& sensors) {
+  std::vector<std::string> columns = {"time_s"};
+  for (const SensorSpec& s : sensors) columns.push_back("p_" + s.name + "_Pa");
+  for (const SensorSpec& s : sensors) columns.push_back("wet_" + s.name);
+  return columns;
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+SensorRecorder::SensorRecorder(const std::vector<SensorSpec>& sensors, const std::filesystem::path& dir, double spacing,
+                               bool resuming)
+    : sensors_(sensors), csv_path_(dir / "sensors.csv"), spacing_(spacing), first_wet_(sensors.size(), kNaN),
+      last_pressure_(sensors.size(), kNaN) {
+  if (!sensors_.empty() && !resuming) csv_.emplace(csv_path_, sensor_columns(sensors_));
+}
+
+void SensorRecorder::track(const FillSolver& solver) {
+  const Particles& P = solver.particles();
+  const double reach2 = 0.5 * spacing_ * spacing_;  // (dx / sqrt 2)^2
+  for (std::size_t s = 0; s < sensors_.size(); ++s) {
+    if (!std::isnan(first_wet_[s])) continue;
+    const Vec2 at = sensors_[s].at;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != ParticleKind::resin) continue;
+      const double dx = P.x[i] - at.x, dy = P.y[i] - at.y;
+      if (dx * dx + dy * dy <= reach2) {
+        first_wet_[s] = solver.time();
+        break;
+      }
+    }
+  }
+}
+
+double SensorRecorder::pressure_at(const FillSolver& solver, Vec2 at) const {
+  const Particles& P = solver.particles();
+  const double reach = 1.5 * spacing_;
+  double sum = 0.0, weight = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    const double dx = P.x[i] - at.x, dy = P.y[i] - at.y;
+    if (std::abs(dx) >= reach || std::abs(dy) >= reach) continue;
+    const double r = std::sqrt(dx * dx + dy * dy);
+    if (r >= reach) continue;
+    const double w = (1.0 - r / reach) * (1.0 - r / reach);
+    sum += w * P.p[i];
+    weight += w;
+  }
+  return weight > 0.0 ? sum / weight + solver.output_pressure_datum() : kNaN;
+}
+
+void SensorRecorder::sample(const FillSolver& solver) {
+  if (!csv_) return;
+  std::vector<double> row = {solver.time()};
+  for (std::size_t s = 0; s < sensors_.size(); ++s) {
+    last_pressure_[s] = std::isnan(first_wet_[s]) ? kNaN : pressure_at(solver, sensors_[s].at);
+    row.push_back(last_pressure_[s]);
+  }
+  for (std::size_t s = 0; s < sensors_.size(); ++s) row.push_back(std::isnan(first_wet_[s]) ? 0.0 : 1.0);
+  csv_->append(row);
+}
+
+double SensorRecorder::first_wet(const std::string& name) const {
+  for (std::size_t s = 0; s < sensors_.size(); ++s)
+    if (sensors_[s].name == name) return first_wet_[s];
+  return kNaN;
+}
+
+void SensorRecorder::finish() {
+  if (csv_) csv_->finish();
+}
+
+nlohmann::json SensorRecorder::summary_json() const {
+  nlohmann::json out = nlohmann::json::object();
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  for (std::size_t s = 0; s < sensors_.size(); ++s)
+    out[sensors_[s].name] = {{"x_m", sensors_[s].at.x},
+                             {"y_m", sensors_[s].at.y},
+                             {"first_wet_s", number(first_wet_[s])},
+                             {"last_pressure_Pa", number(last_pressure_[s])}};
+  return out;
+}
+
+void SensorRecorder::save_state(StateWriter& out) {
+  if (!csv_) return;
+  csv_->sync();
+  out.section("sensors");
+  out.value<std::uint64_t>(csv_->bytes_written());
+  out.values(first_wet_);
+  out.values(last_pressure_);
+}
+
+void SensorRecorder::load_state(StateReader& in) {
+  if (sensors_.empty()) return;
+  in.section("sensors");
+  const auto bytes = in.value<std::uint64_t>();
+  csv_.emplace(TimeseriesWriter::resume(csv_path_, sensor_columns(sensors_), bytes));
+  in.values(first_wet_);
+  in.values(last_pressure_);
+  if (first_wet_.size() != sensors_.size() || last_pressure_.size() != sensors_.size())
+    throw CheckpointError("checkpoint layout: another number of sensors than this case's");
+}
+
+}  // namespace lcmsph
