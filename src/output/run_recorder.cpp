@@ -56,7 +56,9 @@ TimeseriesWriter open_series(const Case& c, const std::filesystem::path& dir, St
 RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver, StateReader* resume)
     : case_(c), dir_(dir), series_(open_series(c, dir, resume)),
       fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)),
-      sensors_(c.sensors, dir, solver.derived().model.spacing, resume != nullptr) {
+      sensors_(c.sensors, dir, solver.derived().model.spacing, resume != nullptr),
+      dry_spots_(solver.mold(), fill_map_.nodes(), solver.derived().model.spacing,
+                 3.14159265358979323846 * solver.derived().support * solver.derived().support) {
   if (c.output.snapshots) {
     create_output_directory(dir / "particles");
     pvd_.emplace(dir / "particles.pvd");
@@ -130,7 +132,8 @@ void RunRecorder::save_state(StateWriter& out) {
       out.text(file);
     }
   }
-  sensors_.save_state(out);  // nothing for a case without sensors: its checkpoints are as before
+  sensors_.save_state(out);  // nothing for a case without sensors
+  dry_spots_.save_state(out);
 }
 
 void RunRecorder::load_state(StateReader& in) {  // after open_series read the section and the length
@@ -152,6 +155,7 @@ void RunRecorder::load_state(StateReader& in) {  // after open_series read the s
   }
   if (pvd_) pvd_->restore_frames(std::move(list));
   sensors_.load_state(in);
+  dry_spots_.load_state(in);
 }
 
 }  // namespace lcmsph

@@ -9,6 +9,7 @@
 
 #include "case/case.hpp"
 #include "checkpoint/state_stream.hpp"
+#include "output/dry_spots.hpp"
 #include "output/fill_time_map.hpp"
 #include "output/sensor_recorder.hpp"
 #include "output/summary_writer.hpp"
@@ -30,7 +31,10 @@ class RunRecorder {
     integrated_time_ += dt;
   }
   void sample(const FillSolver& solver);
-  void track_fill(const FillSolver& solver) { fill_map_.update(solver.particles(), solver.time()); }
+  void track_fill(const FillSolver& solver) {
+    fill_map_.update(solver.particles(), solver.time());
+    dry_spots_.update(fill_map_.fill_times(), solver.time());
+  }
   void track_sensors(const FillSolver& solver) { sensors_.track(solver); }  // every step
   void snapshot(const FillSolver& solver);
   void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name);
@@ -39,6 +43,7 @@ class RunRecorder {
   void finish();
   RunSummary summary(const FillSolver& solver) const;
   const SensorRecorder& sensors() const { return sensors_; }
+  const DrySpotTracker& dry_spots() const { return dry_spots_; }
 
   void save_state(StateWriter& out);  // syncs the time series first: the checkpoint records its length
 
@@ -50,6 +55,7 @@ class RunRecorder {
   TimeseriesWriter series_;
   FillTimeMap fill_map_;
   SensorRecorder sensors_;
+  DrySpotTracker dry_spots_;
   std::optional<PvdCollection> pvd_;
   int snapshots_ = 0;
   double max_density_variation_ = 0.0;

@@ -110,6 +110,7 @@ RunSummary final_summary(const RunRecorder& recorder, const FillSolver& solver, 
   s.extra.update(solver.summary_json());
   s.extra["resumes"] = loop.resumes;
   if (!recorder.sensors().empty()) s.extra["sensors"] = recorder.sensors().summary_json();
+  s.extra["dry_spots"] = recorder.dry_spots().summary_json();
   return s;
 }
 

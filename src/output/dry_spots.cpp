@@ -1,0 +1,151 @@
+#include "output/dry_spots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace lcmsph {
+
+namespace {
+constexpr std::size_t kMaxHistory = 400;  // area samples kept per dry spot (thinned by halves beyond)
+}
+
+DrySpotTracker::DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double dx, double min_area)
+    : nodes_(nodes), neighbours_(4 * nodes.size(), -1), at_vent_(nodes.size(), 0), cell_(dx * dx), min_area_(min_area),
+      spot_of_node_(nodes.size(), -1) {
+  std::map<std::pair<long, long>, int> index;
+  auto key = [dx](Vec2 p) { return std::pair<long, long>{std::lround(p.x / dx - 0.5), std::lround(p.y / dx - 0.5)}; };
+  for (std::size_t k = 0; k < nodes_.size(); ++k) index[key(nodes_[k])] = static_cast<int>(k);
+  const Vec2 step[4] = {{dx, 0.0}, {-dx, 0.0}, {0.0, dx}, {0.0, -dx}};
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    for (int d = 0; d < 4; ++d) {
+      const Vec2 q = nodes_[k] + step[d];
+      const auto found = index.find(key(q));
+      if (found != index.end()) neighbours_[4 * k + static_cast<std::size_t>(d)] = found->second;
+      else if (mold.vent_region(q, dx) >= 0) at_vent_[k] = 1;
+    }
+  }
+}
+
+void DrySpotTracker::update(const std::vector<double>& fill_times, double time) {
+  const std::size_t n = nodes_.size();
+  std::vector<int> region(n, -1);
+  std::vector<int> next_spot_of_node(n, -1);
+  std::vector<char> spot_seen(spots_.size(), 0);
+  std::vector<double> area_now(spots_.size(), 0.0);
+  std::vector<int> stack;
+  int regions = 0;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (!std::isnan(fill_times[seed]) || region[seed] >= 0) continue;
+    // Flood the region of `seed`, noting whether it reaches a vent and which spots it overlaps.
+    std::vector<std::size_t> members;
+    bool vented = false;
+    region[seed] = regions;
+    stack.assign(1, static_cast<int>(seed));
+    while (!stack.empty()) {
+      const auto k = static_cast<std::size_t>(stack.back());
+      stack.pop_back();
+      members.push_back(k);
+      vented = vented || at_vent_[k];
+      for (int d = 0; d < 4; ++d) {
+        const int m = neighbours_[4 * k + static_cast<std::size_t>(d)];
+        if (m < 0 || region[static_cast<std::size_t>(m)] >= 0 || !std::isnan(fill_times[static_cast<std::size_t>(m)])) continue;
+        region[static_cast<std::size_t>(m)] = regions;
+        stack.push_back(m);
+      }
+    }
+    ++regions;
+    if (vented) continue;
+    // The spot it continues: the one most of its nodes belonged to. A spot that splits keeps all its
+    // parts (its area is theirs together). A region that continues none is a new dry spot if it is
+    // larger than a gap in the resin.
+    std::map<int, std::size_t> overlap;
+    for (std::size_t k : members)
+      if (spot_of_node_[k] >= 0) ++overlap[spot_of_node_[k]];
+    int id = -1;
+    std::size_t best = 0;
+    for (const auto& [spot, count] : overlap)
+      if (count > best) id = spot, best = count;
+    if (id < 0 && static_cast<double>(members.size()) * cell_ < min_area_) continue;
+    if (id < 0) {
+      id = static_cast<int>(spots_.size());
+      spots_.push_back(Spot{});
+      spots_.back().formed = time;
+      Vec2 sum{0.0, 0.0};
+      for (std::size_t k : members) sum = sum + nodes_[k];
+      spots_.back().centroid = (1.0 / static_cast<double>(members.size())) * sum;  // where it was trapped
+      spot_seen.push_back(0);
+      area_now.push_back(0.0);
+    }
+    spot_seen[static_cast<std::size_t>(id)] = 1;
+    area_now[static_cast<std::size_t>(id)] += static_cast<double>(members.size()) * cell_;
+    for (std::size_t k : members) next_spot_of_node[k] = id;
+  }
+  for (std::size_t id = 0; id < spots_.size(); ++id) {
+    if (!spot_seen[id]) continue;
+    Spot& s = spots_[id];
+    const double area = area_now[id];
+    if (s.history.empty() || area != s.area) {
+      s.history.push_back(time);
+      s.history.push_back(area);
+      if (s.history.size() > 2 * kMaxHistory) {  // keep every other sample and the last
+        std::vector<double> thinned;
+        for (std::size_t e = 0; e + 1 < s.history.size(); e += 4) thinned.insert(thinned.end(), {s.history[e], s.history[e + 1]});
+        thinned.insert(thinned.end(), {time, area});
+        s.history = std::move(thinned);
+      }
+    }
+    s.area = area;
+    s.max_area = std::max(s.max_area, area);
+  }
+  // Spots with no region left are filled.
+  for (std::size_t id = 0; id < spots_.size(); ++id) {
+    Spot& s = spots_[id];
+    if (spot_seen[id] || s.filled >= 0.0) continue;
+    s.filled = time;
+    s.area = 0.0;
+    s.history.insert(s.history.end(), {time, 0.0});
+  }
+  spot_of_node_ = std::move(next_spot_of_node);
+}
+
+nlohmann::json DrySpotTracker::summary_json() const {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Spot& s : spots_) {
+    nlohmann::json history = nlohmann::json::array();
+    for (std::size_t e = 0; e + 1 < s.history.size(); e += 2) history.push_back({s.history[e], s.history[e + 1]});
+    out.push_back({{"formed_s", s.formed},
+                   {"centroid_m", {s.centroid.x, s.centroid.y}},
+                   {"area_m2", s.area},
+                   {"max_area_m2", s.max_area},
+                   {"filled_s", s.filled >= 0.0 ? nlohmann::json(s.filled) : nlohmann::json(nullptr)},
+                   {"area_history", history}});
+  }
+  return out;
+}
+
+void DrySpotTracker::save_state(StateWriter& out) const {
+  out.section("dry_spots");
+  out.value<std::uint64_t>(spots_.size());
+  for (const Spot& s : spots_) {
+    out.values(std::vector<double>{s.formed, s.filled, s.centroid.x, s.centroid.y, s.area, s.max_area});
+    out.values(s.history);
+  }
+  out.values(spot_of_node_);
+}
+
+void DrySpotTracker::load_state(StateReader& in) {
+  in.section("dry_spots");
+  spots_.resize(in.value<std::uint64_t>());
+  for (Spot& s : spots_) {
+    std::vector<double> v;
+    in.values(v);
+    if (v.size() != 6) throw CheckpointError("checkpoint layout: a dry spot of another layout");
+    s.formed = v[0], s.filled = v[1], s.centroid = {v[2], v[3]}, s.area = v[4], s.max_area = v[5];
+    in.values(s.history);
+  }
+  in.values(spot_of_node_);
+  if (spot_of_node_.size() != nodes_.size()) throw CheckpointError("checkpoint layout: another cavity's node count");
+}
+
+}  // namespace lcmsph

@@ -1,0 +1,53 @@
+#pragma once
+// Dry spots (air traps): the regions of the cavity the resin has not reached that no longer touch a
+// vent. From the fill-time map's nodes after each of its updates: the unwetted nodes are grouped into
+// 4-connected regions on the lattice; a region with a node next to a vent can still lose its air and
+// is not a dry spot; one without is, from the update at which it is first seen so. A dry spot is
+// followed from update to update by the nodes it shares with its last regions; it may shrink or split
+// (its parts stay one dry spot), and it ends when its last node is wetted. Reported in summary.json
+// ("dry_spots"): when each formed, where (the centroid of its nodes then), its area over time and at
+// the end. The air in it is not modelled yet: the resin fills a dry spot as if it were vented, so its
+// area is where the air was trapped, not where it would stay.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "checkpoint/state_stream.hpp"
+#include "geometry/mold.hpp"
+#include "geometry/vec2.hpp"
+
+namespace lcmsph {
+
+class DrySpotTracker {
+ public:
+  // A region smaller than `min_area` is a gap in the resin (the particles' disorder leaves single nodes
+  // below half occupancy for a while), not trapped air: the kernel's support disc, pi (2h)^2, as the
+  // Darcy solver's ghosts tell gaps from air (boundary/darcy_ghosts.hpp).
+  DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double spacing, double min_area);
+
+  // `fill_times` per node (NaN: not wetted), after the fill map's update at `time`.
+  void update(const std::vector<double>& fill_times, double time);
+  std::size_t count() const { return spots_.size(); }
+  // [{"formed_s", "centroid_m": [x, y], "area_m2" (now), "max_area_m2", "filled_s" (null while it
+  //   lasts), "area_history": [[t, A], ...]}, ...]
+  nlohmann::json summary_json() const;
+
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
+
+ private:
+  struct Spot {
+    double formed = 0.0, filled = -1.0;  // s; filled < 0 while it lasts
+    Vec2 centroid;
+    double area = 0.0, max_area = 0.0;   // m^2
+    std::vector<double> history;         // t0, A0, t1, A1, ...
+  };
+  std::vector<Vec2> nodes_;
+  std::vector<int> neighbours_;   // 4 per node, -1 where there is none
+  std::vector<char> at_vent_;
+  double cell_ = 0.0, min_area_ = 0.0;
+  std::vector<Spot> spots_;
+  std::vector<int> spot_of_node_; // the dry spot each node belonged to at the last update, -1
+};
+
+}  // namespace lcmsph
