@@ -31,18 +31,6 @@ std::uint16_t PreformMap::region_at(Vec2 p) const {
   return 0;
 }
 
-void PreformMap::classify(const std::vector<double>& x, const std::vector<double>& y,
-                          std::vector<std::uint16_t>& region) const {
-  const std::size_t n = x.size();
-  region.resize(n);
-  if (zones_.empty()) {
-    std::fill(region.begin(), region.end(), std::uint16_t{0});
-    return;
-  }
-#pragma omp parallel for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) region[i] = region_at({x[i], y[i]});
-}
-
 namespace {
 
 // Empty when the polygon is simple and encloses an area, else what is wrong with it.

@@ -23,8 +23,6 @@ class PreformMap {
 
   // The region at p: the last zone containing it, else 0.
   std::uint16_t region_at(Vec2 p) const;
-  // region_at for every point (parallel).
-  void classify(const std::vector<double>& x, const std::vector<double>& y, std::vector<std::uint16_t>& region) const;
 
  private:
   struct Zone {

@@ -30,7 +30,6 @@ class SensorRecorder {
   void finish();
   // {"NAME": {"x_m", "y_m", "first_wet_s" (null if never), "last_pressure_Pa" (null if dry)}, ...}
   nlohmann::json summary_json() const;
-  const std::vector<double>& first_wet_times() const { return first_wet_; }
   double first_wet(const std::string& name) const;  // NaN while dry or for an unknown name
 
   void save_state(StateWriter& out);
