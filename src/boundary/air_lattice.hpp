@@ -34,6 +34,7 @@ class AirLattice {
   long ny() const { return ny_; }
   double spacing() const { return dx_; }
   Vec2 node(long i, long j) const { return {origin_.x + (i + 0.5) * dx_, origin_.y + (j + 0.5) * dx_}; }
+  bool is_cavity(long i, long j) const { return types_[index(i, j)] == LatticeNode::cavity; }
   // Volume of virtual air (colour 0) at a node.
   double air_volume(long i, long j) const { return air_[index(i, j)]; }
   // Volume at ambient pressure at a node: the air plus the ambient region behind vents.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "boundary/air_lattice.hpp"
+#include "boundary/trapped_air.hpp"
 #include "geometry/mold.hpp"
 #include "physics/permeability_tensor.hpp"
 #include "sph/neighbour_search.hpp"
@@ -38,11 +39,14 @@ struct SurfacePressure {
   Vec2 rho_g{0.0, 0.0};             // rho0 g
   // Per particle eps mu K^-1 (zoned or anisotropic preforms), in place of darcy_coefficient; may be null.
   const std::vector<Tensor2>* resistance = nullptr;
+  // The air trapped in dry spots: its gauge pressure is added to p_c round each body. May be null.
+  const TrappedAir* trapped_air = nullptr;
 };
 
 // Sets every ghost's pressure from its nearest resin particle r (through the neighbour lists):
-//   unwetted cavity: p = p_c + grad p_r . (x - x_r) + (dx / 2) |grad p_r|   (the front is the isobar
-//     p = p_c and its normal is -grad p / |grad p|, half a spacing ahead of r);
+//   unwetted cavity: p = p_c + p_air + grad p_r . (x - x_r) + (dx / 2) |grad p_r|   (the front is the
+//     isobar p = p_c + p_air, p_air the trapped air's gauge pressure at the ghost (0 where vented), and
+//     its normal is -grad p / |grad p|, half a spacing ahead of r);
 //   behind a vent the resin has reached (r within a spacing of the vent line): p = -s grad p_r . n,
 //     s the depth behind the vent line, n its inward normal (ambient pressure on the line);
 //   behind a vent not reached yet: as unwetted cavity (it is air);

@@ -139,6 +139,15 @@ struct DarcySettings {
   std::optional<double> max_time_step;     // s; none: only the Courant limit
 };
 
+// The air in the preform. Pressures elsewhere are gauge (relative to ambient); this is the absolute
+// pressure of the ambient air, which a dry spot's air starts at when it is trapped (issue 6).
+enum class TrappedAirModel { isothermal, escapes };  // escapes: a dry spot fills as if it were vented
+struct AirSettings {
+  double ambient_pressure = 101325.0;      // Pa absolute; 0: a vacuum (trapped air holds nothing)
+  TrappedAirModel trapped = TrappedAirModel::isothermal;
+  bool models_trapped_air() const { return trapped == TrappedAirModel::isothermal && ambient_pressure > 0.0; }
+};
+
 struct OutputSettings {
   bool snapshots = true;                   // particles.pvd + particles/*.vtp
   double snapshot_interval = 0.0;          // s; 0 means every output interval
@@ -156,6 +165,7 @@ struct Case {
   CapillarySettings capillary;
   SphSettings sph;
   DarcySettings darcy;
+  AirSettings air;
   MoldGeometry mold;
   std::vector<GateSpec> gates;
   std::vector<VentSpec> vents;

@@ -91,6 +91,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.capillary = case_detail::read_capillary(root.table("capillary"), result.resin);
   result.sph = case_detail::read_sph(root.table("sph"));
   result.darcy = case_detail::read_darcy(root.table("darcy"));
+  result.air = case_detail::read_air(root.table("air"));
   case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));
   result.mold = std::move(mold.geometry);
   const case_detail::GateContext gate_context{std::move(mold.named_holes), result.simulation.solver,

@@ -20,6 +20,7 @@ PreformProperties read_zone_preform(const TableReader& zone, const PreformProper
 CapillarySettings read_capillary(const TableReader& capillary, const ResinProperties& resin);
 SphSettings read_sph(const TableReader& sph);
 DarcySettings read_darcy(const TableReader& darcy);
+AirSettings read_air(const TableReader& air);
 OutputSettings read_output(const TableReader& output);
 
 // geometry_readers.cpp

@@ -22,6 +22,7 @@ const std::vector<TableSchema>& all_tables() {
        {"spacing", "smoothing_ratio", "kernel", "max_density_variation", "sound_speed", "time_step", "cfl",
         "darcy", "viscosity", "wall_layers", "shifting"}},
       {"darcy", false, {"courant", "linear_solver", "tolerance", "shifting", "max_time_step"}},
+      {"air", false, {"ambient_pressure", "trapped"}},
       {"mold", false, {"outline", "hole"}},
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
       {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure", "open_at", "open_when", "close_at", "close_when"}},

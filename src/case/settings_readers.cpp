@@ -164,6 +164,16 @@ DarcySettings read_darcy(const TableReader& darcy) {
   return settings;
 }
 
+AirSettings read_air(const TableReader& air) {
+  air.reject_unknown_keys(schema_keys("air"));
+  AirSettings settings;
+  // Absolute: at 0 (a perfect vacuum, as in vacuum infusion's limit) trapped air holds nothing back.
+  settings.ambient_pressure = air.number_or("ambient_pressure", settings.ambient_pressure, Interval::closed(0.0, 1e8));
+  settings.trapped = air.choice_or<TrappedAirModel>(
+      "trapped", {{"isothermal", TrappedAirModel::isothermal}, {"escapes", TrappedAirModel::escapes}}, settings.trapped);
+  return settings;
+}
+
 OutputSettings read_output(const TableReader& output) {
   output.reject_unknown_keys(schema_keys("output"));
   OutputSettings settings;

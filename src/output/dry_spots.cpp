@@ -4,6 +4,10 @@
 #include <cmath>
 #include <map>
 
+#include <fmt/format.h>
+
+#include "output/atomic_file.hpp"
+
 namespace lcmsph {
 
 namespace {
@@ -27,12 +31,13 @@ DrySpotTracker::DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes,
   }
 }
 
-void DrySpotTracker::update(const std::vector<double>& fill_times, double time) {
+void DrySpotTracker::update(const std::vector<double>& fill_times, double time, const TrappedAir& air) {
   const std::size_t n = nodes_.size();
   std::vector<int> region(n, -1);
   std::vector<int> next_spot_of_node(n, -1);
   std::vector<char> spot_seen(spots_.size(), 0);
   std::vector<double> area_now(spots_.size(), 0.0);
+  std::vector<std::map<int, char>> bodies_of(spots_.size());  // the trapped air's bodies in each spot
   std::vector<int> stack;
   int regions = 0;
   for (std::size_t seed = 0; seed < n; ++seed) {
@@ -76,35 +81,61 @@ void DrySpotTracker::update(const std::vector<double>& fill_times, double time) 
       spots_.back().centroid = (1.0 / static_cast<double>(members.size())) * sum;  // where it was trapped
       spot_seen.push_back(0);
       area_now.push_back(0.0);
+      bodies_of.emplace_back();
     }
     spot_seen[static_cast<std::size_t>(id)] = 1;
     area_now[static_cast<std::size_t>(id)] += static_cast<double>(members.size()) * cell_;
-    for (std::size_t k : members) next_spot_of_node[k] = id;
+    for (std::size_t k : members) {
+      next_spot_of_node[k] = id;
+      if (const int b = air.body_at(nodes_[k]); b >= 0) bodies_of[static_cast<std::size_t>(id)][b] = 1;
+    }
   }
   for (std::size_t id = 0; id < spots_.size(); ++id) {
     if (!spot_seen[id]) continue;
     Spot& s = spots_[id];
-    const double area = area_now[id];
-    if (s.history.empty() || area != s.area) {
-      s.history.push_back(time);
-      s.history.push_back(area);
-      if (s.history.size() > 2 * kMaxHistory) {  // keep every other sample and the last
+    // With trapped air, the spot is its air: the bodies' area (the air lattice's, which follows the front
+    // both ways) and their pressure; the never-wetted nodes otherwise.
+    double area = area_now[id], pressure = 0.0;
+    if (!bodies_of[id].empty()) {
+      double body_area = 0.0, weighted = 0.0;
+      for (const auto& [b, one] : bodies_of[id]) {
+        const TrappedAir::Body& body = air.bodies()[static_cast<std::size_t>(b)];
+        body_area += body.area;
+        weighted += body.area * body.pressure;
+      }
+      if (body_area > 0.0) area = body_area, pressure = weighted / body_area;
+    }
+    if (s.history.empty() || area != s.area || pressure != s.pressure) {
+      s.history.insert(s.history.end(), {time, area, pressure});
+      if (s.history.size() > 3 * kMaxHistory) {  // keep every other sample and the last
         std::vector<double> thinned;
-        for (std::size_t e = 0; e + 1 < s.history.size(); e += 4) thinned.insert(thinned.end(), {s.history[e], s.history[e + 1]});
-        thinned.insert(thinned.end(), {time, area});
+        for (std::size_t e = 0; e + 2 < s.history.size(); e += 6)
+          thinned.insert(thinned.end(), {s.history[e], s.history[e + 1], s.history[e + 2]});
+        thinned.insert(thinned.end(), {time, area, pressure});
         s.history = std::move(thinned);
       }
     }
     s.area = area;
+    s.pressure = pressure;
     s.max_area = std::max(s.max_area, area);
+  }
+  // The outlines: the spot's air where the solver holds it, its never-wetted nodes otherwise.
+  std::map<int, int> spot_of_body;
+  for (std::size_t id = 0; id < spots_.size(); ++id)
+    for (const auto& [b, one] : bodies_of[id]) spot_of_body[b] = static_cast<int>(id);
+  outline_of_node_.assign(n, -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int b = air.body_at(nodes_[k]);
+    if (const auto found = spot_of_body.find(b); b >= 0 && found != spot_of_body.end()) outline_of_node_[k] = found->second;
+    else if (const int id = next_spot_of_node[k]; id >= 0 && bodies_of[static_cast<std::size_t>(id)].empty()) outline_of_node_[k] = id;
   }
   // Spots with no region left are filled.
   for (std::size_t id = 0; id < spots_.size(); ++id) {
     Spot& s = spots_[id];
     if (spot_seen[id] || s.filled >= 0.0) continue;
     s.filled = time;
-    s.area = 0.0;
-    s.history.insert(s.history.end(), {time, 0.0});
+    s.area = s.pressure = 0.0;
+    s.history.insert(s.history.end(), {time, 0.0, 0.0});
   }
   spot_of_node_ = std::move(next_spot_of_node);
 }
@@ -112,23 +143,35 @@ void DrySpotTracker::update(const std::vector<double>& fill_times, double time) 
 nlohmann::json DrySpotTracker::summary_json() const {
   nlohmann::json out = nlohmann::json::array();
   for (const Spot& s : spots_) {
-    nlohmann::json history = nlohmann::json::array();
-    for (std::size_t e = 0; e + 1 < s.history.size(); e += 2) history.push_back({s.history[e], s.history[e + 1]});
+    nlohmann::json history = nlohmann::json::array(), pressures = nlohmann::json::array();
+    for (std::size_t e = 0; e + 2 < s.history.size(); e += 3) {
+      history.push_back({s.history[e], s.history[e + 1]});
+      pressures.push_back({s.history[e], s.history[e + 2]});
+    }
     out.push_back({{"formed_s", s.formed},
                    {"centroid_m", {s.centroid.x, s.centroid.y}},
                    {"area_m2", s.area},
                    {"max_area_m2", s.max_area},
                    {"filled_s", s.filled >= 0.0 ? nlohmann::json(s.filled) : nlohmann::json(nullptr)},
-                   {"area_history", history}});
+                   {"pressure_pa", s.pressure},
+                   {"area_history", history},
+                   {"pressure_history", pressures}});
   }
   return out;
+}
+
+void DrySpotTracker::write_csv(const std::filesystem::path& file) const {
+  std::string text = "x_m,y_m,spot\n";
+  for (std::size_t k = 0; k < outline_of_node_.size(); ++k)
+    if (outline_of_node_[k] >= 0) text += fmt::format("{},{},{}\n", nodes_[k].x, nodes_[k].y, outline_of_node_[k]);
+  write_file_atomically(file, text);
 }
 
 void DrySpotTracker::save_state(StateWriter& out) const {
   out.section("dry_spots");
   out.value<std::uint64_t>(spots_.size());
   for (const Spot& s : spots_) {
-    out.values(std::vector<double>{s.formed, s.filled, s.centroid.x, s.centroid.y, s.area, s.max_area});
+    out.values(std::vector<double>{s.formed, s.filled, s.centroid.x, s.centroid.y, s.area, s.max_area, s.pressure});
     out.values(s.history);
   }
   out.values(spot_of_node_);
@@ -140,8 +183,8 @@ void DrySpotTracker::load_state(StateReader& in) {
   for (Spot& s : spots_) {
     std::vector<double> v;
     in.values(v);
-    if (v.size() != 6) throw CheckpointError("checkpoint layout: a dry spot of another layout");
-    s.formed = v[0], s.filled = v[1], s.centroid = {v[2], v[3]}, s.area = v[4], s.max_area = v[5];
+    if (v.size() != 7) throw CheckpointError("checkpoint layout: a dry spot of another layout");
+    s.formed = v[0], s.filled = v[1], s.centroid = {v[2], v[3]}, s.area = v[4], s.max_area = v[5], s.pressure = v[6];
     in.values(s.history);
   }
   in.values(spot_of_node_);

@@ -5,13 +5,16 @@
 // is not a dry spot; one without is, from the update at which it is first seen so. A dry spot is
 // followed from update to update by the nodes it shares with its last regions; it may shrink or split
 // (its parts stay one dry spot), and it ends when its last node is wetted. Reported in summary.json
-// ("dry_spots"): when each formed, where (the centroid of its nodes then), its area over time and at
-// the end. The air in it is not modelled yet: the resin fills a dry spot as if it were vented, so its
-// area is where the air was trapped, not where it would stay.
+// ("dry_spots"): when each formed, where (the centroid of its nodes then), its area and its air's
+// pressure over time and at the end. The air itself is the solver's (boundary/trapped_air.hpp): the
+// tracker reads its pressure on the spot's nodes; where the case lets trapped air escape, the resin
+// fills a dry spot as if it were vented, and its area is where the air was trapped.
+#include <filesystem>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "boundary/trapped_air.hpp"
 #include "checkpoint/state_stream.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/vec2.hpp"
@@ -25,12 +28,19 @@ class DrySpotTracker {
   // Darcy solver's ghosts tell gaps from air (boundary/darcy_ghosts.hpp).
   DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double spacing, double min_area);
 
-  // `fill_times` per node (NaN: not wetted), after the fill map's update at `time`.
-  void update(const std::vector<double>& fill_times, double time);
+  // `fill_times` per node (NaN: not wetted), after the fill map's update at `time`; `air` the solver's
+  // trapped air, whose pressure each spot takes (the mean over its nodes).
+  void update(const std::vector<double>& fill_times, double time, const TrappedAir& air);
   std::size_t count() const { return spots_.size(); }
   // [{"formed_s", "centroid_m": [x, y], "area_m2" (now), "max_area_m2", "filled_s" (null while it
-  //   lasts), "area_history": [[t, A], ...]}, ...]
+  //   lasts), "pressure_pa" (of its air now, relative to ambient), "area_history": [[t, A], ...],
+  //   "pressure_history": [[t, p], ...]}, ...]
   nlohmann::json summary_json() const;
+
+  // dry_spots.csv: "x_m,y_m,spot" for the nodes of each spot at the last update (its air's nodes where
+  // the solver holds its air, its never-wetted nodes otherwise; spot = its index in summary_json()), so
+  // that the figures can draw each spot's outline.
+  void write_csv(const std::filesystem::path& file) const;
 
   void save_state(StateWriter& out) const;
   void load_state(StateReader& in);
@@ -40,7 +50,8 @@ class DrySpotTracker {
     double formed = 0.0, filled = -1.0;  // s; filled < 0 while it lasts
     Vec2 centroid;
     double area = 0.0, max_area = 0.0;   // m^2
-    std::vector<double> history;         // t0, A0, t1, A1, ...
+    double pressure = 0.0;               // Pa, gauge
+    std::vector<double> history;         // t0, A0, p0, t1, A1, p1, ...
   };
   std::vector<Vec2> nodes_;
   std::vector<int> neighbours_;   // 4 per node, -1 where there is none
@@ -48,6 +59,7 @@ class DrySpotTracker {
   double cell_ = 0.0, min_area_ = 0.0;
   std::vector<Spot> spots_;
   std::vector<int> spot_of_node_; // the dry spot each node belonged to at the last update, -1
+  std::vector<int> outline_of_node_;  // the spot whose outline holds each node at the last update, -1
 };
 
 }  // namespace lcmsph

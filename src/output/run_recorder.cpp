@@ -98,6 +98,7 @@ void RunRecorder::snapshot(const FillSolver& solver) {
 
 void RunRecorder::finish() {
   fill_map_.write_csv(dir_ / "fill_time.csv");
+  if (dry_spots_.count() > 0) dry_spots_.write_csv(dir_ / "dry_spots.csv");
   series_.finish();
   sensors_.finish();
 }

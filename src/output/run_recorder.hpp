@@ -33,7 +33,7 @@ class RunRecorder {
   void sample(const FillSolver& solver);
   void track_fill(const FillSolver& solver) {
     fill_map_.update(solver.particles(), solver.time());
-    dry_spots_.update(fill_map_.fill_times(), solver.time());
+    dry_spots_.update(fill_map_.fill_times(), solver.time(), solver.trapped_air());
   }
   void track_sensors(const FillSolver& solver) { sensors_.track(solver); }  // every step
   void snapshot(const FillSolver& solver);

@@ -154,7 +154,7 @@ void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, c
       double* val = values.data() + room[u];
       int count = 1;  // the diagonal first
       col[0] = static_cast<int>(u);
-      val[0] = 0.0;
+      val[0] = u < roles.storage.size() ? roles.storage[u] : 0.0;
       double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
       for (std::uint32_t t = tied_start[u]; t < tied_start[u + 1]; ++t) {
         const std::uint32_t i = tied[t];

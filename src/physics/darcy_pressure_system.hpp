@@ -39,6 +39,10 @@ struct PressureRoles {
   std::vector<int> unknown;
   std::vector<double> offset;
   std::vector<double> source;  // per unknown: the flux it must deliver (constant-velocity columns)
+  // per unknown (empty: none): a storage added to its balance, source_i = C_i x_i + sum_j Q_ij with
+  // source_i = C_i x_i(old): trapped air, whose volume V changes by dt Q and pressure by p dt Q / V
+  // (backward Euler, C = V / (p dt)); C > 0 keeps the matrix symmetric positive definite.
+  std::vector<double> storage;
   std::size_t unknowns = 0;
 };
 

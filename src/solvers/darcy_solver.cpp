@@ -20,6 +20,7 @@ constexpr int kLeakCheckEvery = 20;    // steps between searches for resin that 
 constexpr double kGateSlopeRelaxation = 0.5;  // of a pressure gate's ghost gradient, per step
 constexpr double kDensityTolerance = 1e-4;  // relative residual of the density correction's solve
 constexpr int kFirstSolveIterations = 4;  // the ghosts' gradients start from rest: iterate them in
+constexpr double kTrappedAirStep = 0.01;  // of a trapped body's depth (area / front length), per step
 
 }  // namespace
 
@@ -52,6 +53,7 @@ DarcySolver::DarcySolver(const Case& c)
   set_gates(initial_gate_states(c.gates));  // a gate that opens later starts closed
   gates_.seed(particles_, model.rest_density);
   air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
+  trapped_air_ = make_trapped_air(c.air, air_, preform_, kernel_.support());
   const std::size_t expected = seed_cavity_nodes(mold_, lattice).size() + particles_.size();
   linear_ = make_linear_solver(c.darcy.linear_solver, c.darcy.tolerance, expected);
   initial_resin_mass_ = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
@@ -132,6 +134,7 @@ void DarcySolver::assign_roles() {
       roles_.offset[i] = (column_unknown[k] >= 0 ? 0.0 : col.pressure) + s * slope;
     }
   }
+  tie_ghosts_to_trapped_air(roles_.unknowns);  // one more unknown per body of trapped air
 }
 
 // Particles stored row by row of the lattice (walls, buffers, resin and ghosts mixed), re-sorted every
@@ -162,6 +165,7 @@ void DarcySolver::solve_pressure(bool with_density_correction) {
     ScopedPhase timer(phase_times_, "ghost_pressures");
     SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
     if (!preform_.uniform() || preform_.anisotropic()) surface.resistance = &preform_fields_.resistance;
+    if (trapped_air_.live_bodies() > 0) surface.trapped_air = &trapped_air_;
     set_surface_ghost_pressures(P, lists_, mold_, surface);
   }
   {
@@ -182,6 +186,8 @@ void DarcySolver::solve_pressure(bool with_density_correction) {
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == ParticleKind::inlet && roles_.unknown[i] >= 0)
       solution_[roles_.unknown[i]] = columns[static_cast<std::size_t>(P.tag[i])].pressure;
+  for (std::size_t b = 0; b < body_unknown_.size(); ++b)
+    if (body_unknown_[b] >= 0) solution_[body_unknown_[b]] = trapped_air_.bodies()[b].pressure;
 
   if (with_density_correction) {
     compute_density_excess();
@@ -318,6 +324,12 @@ double DarcySolver::next_time_step(double max_speed, double max_front_speed) con
   // from rest would otherwise be stepped over in one step to the end time).
   if (scheduled_gates_) speed = std::max(speed, 0.5 * derived_.max_gate_velocity);
   double dt = speed > 0.0 ? courant_ * kernel_.h() / speed : (max_time_step_ ? *max_time_step_ : 1e-3);
+  // Trapped air: its front moves at most a small fraction of each body's depth per step. At rest the
+  // front's speed is the particles' noise, and the Courant step, C h / |v|, would move it C h every step
+  // whatever the balance: a 1D strip's last centimetre of air (a 0.9 bar gate into a 0.1 bar vacuum)
+  // then swung by 4 % of its volume from step to step.
+  if (max_front_speed > 0.0 && trapped_air_.live_bodies() > 0)
+    dt = std::min(dt, kTrappedAirStep * trapped_air_.smallest_depth() / max_front_speed);
   if (max_time_step_) dt = std::min(dt, *max_time_step_);
   // Land on the end time instead of stepping past it.
   const double left = end_time_ - time_;
@@ -341,6 +353,7 @@ void DarcySolver::step() {
     ScopedPhase timer(phase_times_, "ghosts");
     if (!preform_.uniform()) refresh_preform();  // the resin's volumes, which the air lattice deposits
     air_.update(P, true);  // the cavity at a gate is the buffer's, never air
+    trapped_air_.update(air_, time_);
     append_surface_ghosts(P, air_, mold_, kernel_.support(), model.rest_density, stamp_);
     sort_by_lattice_row();  // ghosts too: the fillers are unknowns (all ghosts go again at the step's end)
   }
@@ -354,7 +367,8 @@ void DarcySolver::step() {
   options.wants_list.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     options.group[i] = P.kind[i] == ParticleKind::wall ? 1 : 0;  // no wall-wall pairs
-    options.wants_list[i] = P.kind[i] == ParticleKind::air && P.tag[i] != kFillerTag ? 0 : 1;  // fillers are unknowns
+    // Fillers are unknowns, and so are the ghosts of trapped air (tied to their body's pressure).
+    options.wants_list[i] = P.kind[i] == ParticleKind::air && P.tag[i] != kFillerTag && !is_trapped_ghost(i) ? 0 : 1;
   }
   lists_ = find_neighbours(P.x, P.y, options);
 #pragma omp parallel
@@ -366,6 +380,7 @@ void DarcySolver::step() {
   pair_conductances(P, lists_, pair_kernels_, preform_fields_.mobility, directional_, spacing_moment_, volume_, kappa_,
                     conductance_);
   gates_.cut_pairs_outside_gates(P, lists_, conductance_);
+  cut_pairs_between_ghosts();
   timer.reset();
 
   const Vec2 rho_g = model.rest_density * model.gravity;

@@ -15,6 +15,7 @@
 
 #include "boundary/air_lattice.hpp"
 #include "boundary/darcy_gates.hpp"
+#include "boundary/trapped_air.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "physics/darcy_pressure_system.hpp"
 #include "physics/particle_preform.hpp"
@@ -48,6 +49,7 @@ class DarcySolver final : public FillSolver {
   void save_state(StateWriter& out) const override;  // in darcy_solver_state.cpp
   void load_state(StateReader& in) override;
 
+  const TrappedAir& trapped_air() const override { return trapped_air_; }
   const DarcyGates& gates() const { return gates_; }
   const LinearSolveReport& last_solve() const { return last_solve_; }
 
@@ -66,6 +68,11 @@ class DarcySolver final : public FillSolver {
   void handle_inflow_outflow();
   void keep_resin_in_front_of_gates();
   void remove_push_into_gates(Vec2 x, double& dx, double& dy) const;
+  // Trapped air (darcy_solver_trapped_air.cpp): the ghosts of a body of trapped air need lists (they
+  // are tied to its unknown); no flux between two ghosts; one unknown per body with ghosts in the solve.
+  bool is_trapped_ghost(std::size_t i) const;
+  void cut_pairs_between_ghosts();
+  void tie_ghosts_to_trapped_air(std::size_t& unknowns);
   // The preform at every particle (after a move, ghosts or a sort); resin gets the rest density of its
   // region, rho0 eps / eps_bulk, so that m / rho stays the area of mold it fills.
   void refresh_preform();
@@ -78,6 +85,8 @@ class DarcySolver final : public FillSolver {
   std::vector<DarcyGates::GatePreform> gate_preform_;
   DarcyGates gates_;
   AirLattice air_;
+  TrappedAir trapped_air_;
+  std::vector<int> body_unknown_;  // per body of trapped air: its unknown this step, or -1
   Particles particles_;        // walls, gate buffers and resin, sorted by lattice row every step
   NeighbourLists lists_;
   PairKernels pair_kernels_;

@@ -20,6 +20,7 @@ void DarcySolver::save_state(StateWriter& out) const {
   out.value(last_solve_.relative_residual);
   out.value(last_solve_.converged);
   save_phase_times(out, phase_times_);
+  trapped_air_.save_state(out);
 }
 
 void DarcySolver::load_state(StateReader& in) {
@@ -41,6 +42,7 @@ void DarcySolver::load_state(StateReader& in) {
   in.value(last_solve_.converged);
   last_solve_.method = linear_->name();
   load_phase_times(in, phase_times_);
+  trapped_air_.load_state(in);
 }
 
 }  // namespace lcmsph

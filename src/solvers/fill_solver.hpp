@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "boundary/gate_schedule.hpp"
+#include "boundary/trapped_air.hpp"
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "solvers/derived_parameters.hpp"
@@ -64,6 +65,8 @@ class FillSolver {
   // The gates' states for the coming steps (one per gate, boundary/gate_schedule): open or closed and
   // the drive's value. Without a call every gate stays open at its constant drive.
   virtual void set_gates(const std::vector<GateState>& states) = 0;
+  // The air trapped in dry spots and its pressure (off when the case lets it escape).
+  virtual const TrappedAir& trapped_air() const = 0;
   // Solver-specific numbers for summary.json (an object).
   virtual nlohmann::json summary_json() const = 0;
 

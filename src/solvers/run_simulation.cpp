@@ -111,6 +111,7 @@ RunSummary final_summary(const RunRecorder& recorder, const FillSolver& solver, 
   s.extra["resumes"] = loop.resumes;
   if (!recorder.sensors().empty()) s.extra["sensors"] = recorder.sensors().summary_json();
   s.extra["dry_spots"] = recorder.dry_spots().summary_json();
+  if (solver.trapped_air().enabled()) s.extra["trapped_air"] = solver.trapped_air().summary_json();
   return s;
 }
 

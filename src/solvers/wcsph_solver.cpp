@@ -15,11 +15,16 @@
 #include "physics/particle_shifting.hpp"
 #include "physics/porosity_scale.hpp"
 #include "physics/pressure_gradient.hpp"
+#include "physics/trapped_air_force.hpp"
 #include "physics/viscous_stress.hpp"
 #include "solvers/predictor_corrector.hpp"
 
 namespace lcmsph {
 
+namespace {
+constexpr long long kTrappedAirEvery = 100;  // steps between searches for trapped air (the front moves
+                                             // hundredths of a spacing over them)
+}  // namespace
 
 WcsphSolver::WcsphSolver(const Case& c)
     : mold_(c.mold, c.gates, c.vents),
@@ -27,6 +32,7 @@ WcsphSolver::WcsphSolver(const Case& c)
       kernel_(c.sph.kernel, derived_.model.smoothing_length, 2),
       preform_(c.preform, c.zones, c.resin.viscosity),
       porous_(!preform_.uniform() || preform_.anisotropic()) {
+  trapped_air_wanted_ = c.air.models_trapped_air();
   for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
   const ModelParameters& model = derived_.model;
   const double dx = model.spacing;
@@ -57,8 +63,9 @@ WcsphSolver::WcsphSolver(const Case& c)
     }
   }
   initial_resin_mass_ = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
-  if (needs_air_lattice())
+  if (needs_air_lattice() || trapped_air_wanted_)
     air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
+  trapped_air_ = make_trapped_air(c.air, air_, preform_, kernel_.support());
 }
 
 bool WcsphSolver::needs_air_lattice() const {
@@ -133,11 +140,13 @@ void WcsphSolver::evaluate_rates() {
   add_forchheimer_drag(P, model, F);
   if (F.porous()) {
     add_capillary_force(P, model.capillary_jump(), F);
+    add_trapped_air_force(P, air_, trapped_air_, kernel_, model.gradient_correction, F);
     scale_to_intrinsic_density(P, F);
     add_gravity(P, model.gravity, F);
   } else {
     add_gravity(P, model.gravity, F);
     add_capillary_force(P, model.capillary_jump(), F);
+    add_trapped_air_force(P, air_, trapped_air_, kernel_, model.gradient_correction, F);
   }
   }  // omp parallel
 }
@@ -146,7 +155,12 @@ void WcsphSolver::step() {
   Particles& P = particles_;
   if (lists_stale_ || drift_since_rebuild_ > 0.5 * skin_) rebuild_neighbours();
   if (porous_) refresh_preform();
-  if (needs_air_lattice()) air_.update(P);
+  // The air's regions change over many of these steps (a sound crossing of a spacing each): they are
+  // found again every kTrappedAirEvery steps; the air's volumes, which its force reads, every step
+  // while a body of trapped air lasts.
+  const bool find_trapped_air = trapped_air_.enabled() && steps_ % kTrappedAirEvery == 0;
+  if (needs_air_lattice() || find_trapped_air || trapped_air_.live_bodies() > 0) air_.update(P);
+  if (find_trapped_air) trapped_air_.update(air_, time_);
   const std::size_t n = P.size();
   const double dt = dt_;
 

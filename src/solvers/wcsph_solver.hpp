@@ -9,6 +9,7 @@
 
 #include "boundary/air_lattice.hpp"
 #include "boundary/gate_inflow.hpp"
+#include "boundary/trapped_air.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
@@ -43,6 +44,7 @@ class WcsphSolver final : public FillSolver {
   double filled_fraction() const override;
   double output_pressure_datum() const override { return derived_.model.pressure_datum; }
   nlohmann::json summary_json() const override;
+  const TrappedAir& trapped_air() const override { return trapped_air_; }
   void set_gates(const std::vector<GateState>& states) override;
 
   // Puts resin at rest on every cavity lattice node (a mold already full: benchmarks, and tests of
@@ -72,6 +74,8 @@ class WcsphSolver final : public FillSolver {
   bool porosity_varies_ = false;    // a zone's porosity differs from the bulk's
   std::unique_ptr<GateInflow> inflow_;
   AirLattice air_;
+  TrappedAir trapped_air_;
+  bool trapped_air_wanted_ = false;  // the case models trapped air (the air lattice is then needed)
   Particles particles_;  // walls first (never moved or removed), then gate buffer and resin
   std::vector<Vec2> wall_normals_;
   NeighbourLists lists_;

@@ -17,6 +17,7 @@ void WcsphSolver::save_state(StateWriter& out) const {
     out.values(rebuild_x_);
     out.values(rebuild_y_);
   }
+  trapped_air_.save_state(out);
 }
 
 void WcsphSolver::load_state(StateReader& in) {
@@ -36,6 +37,7 @@ void WcsphSolver::load_state(StateReader& in) {
     build_lists();  // which sets the drift to 0
     drift_since_rebuild_ = drift;
   }
+  trapped_air_.load_state(in);
 }
 
 }  // namespace lcmsph

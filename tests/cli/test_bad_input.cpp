@@ -84,6 +84,11 @@ const std::vector<BadInput>& bad_inputs() {
        {"courant = 1.5"}, {"(0, 1]", "1.5"}},
       {"darcy_unknown_key", "bad/darcy_unknown_key.toml", {}, "darcy.courrant", {"courrant ="},
        {"unknown key", "did you mean 'courant'"}},
+      // [air]
+      {"air_ambient_negative", "bad/air_ambient_negative.toml", {}, "air.ambient_pressure",
+       {"ambient_pressure = -1000.0"}, {"-1000"}},
+      {"air_trapped_unknown", "bad/air_trapped_unknown.toml", {}, "air.trapped", {"trapped ="},
+       {"compressed", "isothermal", "escapes"}},
       // The parser's message names no key; the line is what the user needs.
       {"toml_syntax_error", "bad/toml_syntax_error.toml", {}, "", {"outline ="}, {"syntax error"}},
       // --- geometry (checked after loading) -------------------------------------------------------

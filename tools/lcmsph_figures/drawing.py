@@ -1,8 +1,9 @@
 """Drawing helpers shared by the figures: the mold in centimetres, gates, vents, preform zones,
-sensors, file output."""
+sensors, dry spots, file output."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import matplotlib
@@ -11,6 +12,7 @@ matplotlib.use("Agg")
 
 import matplotlib.patheffects as patheffects  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 from .geometry import Mold  # noqa: E402
@@ -21,9 +23,16 @@ DPI = 150
 GATE_COLOUR = "#d62728"
 VENT_COLOUR = "#1f4fd6"
 ZONE_COLOUR = "#00c8f0"  # cyan: apart from viridis, dry-spot pink, gates, vents, the first runs
+DRY_SPOT_COLOUR = "#8b0000"  # dark red: dark against the dry pink, apart from the gates' red
 RUN_COLOURS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
                "#7f7f7f", "#bcbd22", "#17becf"]
 GATE_STYLES = ["-", "--", ":", "-."]
+
+
+def fmt_time(t: float) -> str:
+    if not math.isfinite(t):
+        return "nan"
+    return f"{t:.2f}" if abs(t) >= 0.1 or t == 0 else f"{t:.3g}"
 
 
 def draw_mold(ax, mold: Mold, openings: bool = True, lw: float = 1.0, zorder: float = 3):
@@ -105,6 +114,92 @@ def draw_zones(ax, mold: Mold, lw: float = 0.9, zorder: float = 2.5):
     plural = "s" if len(mold.zones) > 1 else ""
     return Line2D([], [], color=ZONE_COLOUR, lw=lw, ls=(0, (4, 2)),
                   label=f"zone{plural} ({entries})")
+
+
+DRY_SPOT_LW = 1.6
+DRY_SPOT_MARKER = {"marker": "x", "ms": 6, "mew": 1.6, "color": DRY_SPOT_COLOUR}
+_WHITE_EDGE = [patheffects.withStroke(linewidth=2, foreground="white")]
+
+
+def draw_dry_spot_outline(ax, xc: np.ndarray, yc: np.ndarray, inside: np.ndarray,
+                          zorder: float = 2.7):
+    """A solid dark-red line round the lattice nodes where `inside` (ny, nx) is True (node
+    coordinates xc, yc in m): the contour at 0.5 of the indicator, halfway between a spot's nodes
+    and their neighbours. The grid is padded with a row of outside nodes all round, so that a spot
+    against the wall is closed along the wall too (half a spacing past its last node row)."""
+    dx = float(xc[1] - xc[0]) if xc.size > 1 else float(yc[1] - yc[0]) if yc.size > 1 else 1.0
+    xp = np.concatenate([[xc[0] - dx], xc, [xc[-1] + dx]])
+    yp = np.concatenate([[yc[0] - dx], yc, [yc[-1] + dx]])
+    ax.contour(xp * CM, yp * CM, np.pad(inside.astype(float), 1), levels=[0.5],
+               colors=[DRY_SPOT_COLOUR], linewidths=DRY_SPOT_LW, linestyles="solid",
+               zorder=zorder)
+
+
+def draw_dry_spot_label(ax, mold: Mold, box, centroid, text: str, fontsize: float = 7.5,
+                        zorder: float = 6):
+    """A dry spot's label: centred on its centroid (m) where the spot's box (xmin, xmax, ymin,
+    ymax, m) can hold it (or, in a thin mold, spans most of its height), else just below or above
+    the box (towards the middle of the mold first), else beside it, so that a small spot is not
+    hidden under its own label. The text size in data units is estimated from the axes' present
+    size."""
+    w, h = _text_extent(ax, text, fontsize)
+    gap = 0.6 * h
+    bx0, bx1, by0, by1 = box
+    mx0, mx1, my0, my1 = mold.bbox()
+    cx, cy = centroid
+    place = None
+    if bx1 - bx0 >= 1.15 * w and by1 - by0 >= min(2.5 * h, 0.6 * (my1 - my0)):
+        place = (cx, cy, "center", "center")
+    else:
+        x = min(max(cx, mx0 + 0.5 * w), mx1 - 0.5 * w)
+        y = min(max(cy, my0 + 0.5 * h), my1 - 0.5 * h)
+        below = (x, by0 - gap, "center", "top", by0 - gap - h >= my0)
+        above = (x, by1 + gap, "center", "bottom", by1 + gap + h <= my1)
+        right = (bx1 + gap, y, "left", "center", bx1 + gap + w <= mx1)
+        left = (bx0 - gap, y, "right", "center", bx0 - gap - w >= mx0)
+        upper = cy > 0.5 * (my0 + my1)
+        for *where, fits in ((below, above) if upper else (above, below)) + (right, left):
+            if fits:
+                place = tuple(where)
+                break
+    x, y, ha, va = place or (cx, cy, "center", "center")
+    ax.text(x * CM, y * CM, text, color=DRY_SPOT_COLOUR, fontsize=fontsize, ha=ha, va=va,
+            clip_on=True, zorder=zorder, path_effects=_WHITE_EDGE)
+
+
+def _text_extent(ax, text: str, fontsize: float) -> tuple[float, float]:
+    """Rough width and height of one line of text, in m of data (cm axes), from its length (as
+    legend_columns does) and the axes' present size; generous, as the layout may shrink it."""
+    pos = ax.get_position()
+    fig = ax.get_figure()
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    per_in_x = (x1 - x0) / CM / max(pos.width * fig.get_figwidth(), 1e-6)
+    per_in_y = (y1 - y0) / CM / max(pos.height * fig.get_figheight(), 1e-6)
+    width_in = 1.2 * 0.55 * fontsize / 72.0 * len(text)
+    return width_in * per_in_x, 1.3 * fontsize / 72.0 * per_in_y
+
+
+def draw_dry_spot_marker(ax, mold: Mold, at, text: str, fontsize: float = 7,
+                         zorder: float = 6):
+    """A small dark-red cross at `at` (m) with its text on the side towards the middle of the
+    mold (as draw_sensors does), for a spot known only by its centroid."""
+    xmin, xmax, _, _ = mold.bbox()
+    x, y = at[0] * CM, at[1] * CM
+    ax.plot([x], [y], ls="", zorder=zorder, **DRY_SPOT_MARKER)
+    left = at[0] > 0.5 * (xmin + xmax)
+    ax.annotate(text, (x, y), xytext=(-6 if left else 6, 0), textcoords="offset points",
+                ha="right" if left else "left", va="center", fontsize=fontsize,
+                color=DRY_SPOT_COLOUR, zorder=zorder + 0.1, annotation_clip=True,
+                path_effects=_WHITE_EDGE)
+
+
+def dry_spot_outline_handle(label: str) -> Line2D:
+    return Line2D([], [], color=DRY_SPOT_COLOUR, lw=DRY_SPOT_LW, label=label)
+
+
+def dry_spot_marker_handle(label: str) -> Line2D:
+    return Line2D([], [], ls="", label=label, **DRY_SPOT_MARKER)
 
 
 def mold_axes(ax, mold: Mold, margin: float = 0.04, labels: bool = True):

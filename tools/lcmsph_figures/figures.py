@@ -18,8 +18,10 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
-from .drawing import (CM, KPA, RUN_COLOURS, draw_mold, legend_columns, mold_aspect, mold_axes,
-                      plt, points_per_metre, save)
+from .drawing import (CM, KPA, RUN_COLOURS, draw_mold, fmt_time, legend_columns, mold_aspect,
+                      mold_axes, plt, points_per_metre, save)
+from .dry_spot_figures import (DrySpotLocator, draw_dry_spots_on_map, draw_dry_spots_on_snapshot,
+                               snapshot_dry_spot_handles)
 from .fill_map import NotALatticeError, dry_time, lattice_map
 from .run_data import RunData, SnapshotFrame
 from .vtp import RESIN, WALL
@@ -27,12 +29,6 @@ from .vtp import RESIN, WALL
 DRY_COLOUR = "#ff69b4"
 WALL_PARTICLE_COLOUR = "#c8c8c8"
 SNAPSHOT_TARGETS = (1.0, 0.1, 0.5, 0.25, 0.75)  # of the last snapshot's filled fraction
-
-
-def fmt_time(t: float) -> str:
-    if not math.isfinite(t):
-        return "nan"
-    return f"{t:.2f}" if abs(t) >= 0.1 or t == 0 else f"{t:.3g}"
 
 
 def choose_snapshots(run: RunData, count: int = 5) -> list[tuple[SnapshotFrame, float]]:
@@ -141,12 +137,15 @@ def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Pa
     fig = plt.figure()
     handles += draw_mold(fig.add_axes([0, 0, 1, 1]), run.mold)  # for the legend's entries
     fig.clear()
+    handles += snapshot_dry_spot_handles(run, [snap.time for snap, _ in snaps])
+    locate = DrySpotLocator(run)
     layout = snapshot_layout(len(snaps), _padded_aspect(run), [h.get_label() for h in handles])
     fig.set_size_inches(*layout.size)
     axes = [fig.add_axes(rect) for rect in layout.panels]
     for ax, (snap, frac) in zip(axes, snaps):
         mold_axes(ax, run.mold)
         draw_mold(ax, run.mold)
+        draw_dry_spots_on_snapshot(ax, run, locate, snap.time)
         ax.set_title(f"t = {fmt_time(snap.time)} s, {100 * frac:.0f} % filled", fontsize=10)
     fig.colorbar(ScalarMappable(norm, cmap), cax=fig.add_axes(layout.colorbar),
                  label="resin pressure (kPa)")
@@ -290,6 +289,7 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
     tmax = float(np.max(nodes.t[wet])) if wet.any() else 1.0
     norm = Normalize(0.0, tmax if tmax > 0 else 1.0)
     levels = contour_levels(tmax) if wet.any() else np.array([])
+    lm = None
     try:
         lm = lattice_map(nodes.x, nodes.y, nodes.t, run.spacing())
         xe, ye = lm.edges()
@@ -314,6 +314,7 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
         filled = run.summary.get("status") == "filled"
         handles.append(Patch(color=DRY_COLOUR, label="never wetted (dry spot)" if filled
                              else f"not wetted{end_text} (end of run)"))
+    handles += draw_dry_spots_on_map(ax, run, lm, notes)
     # The legend goes below the axes, in a band the layout keeps free for it.
     ncol = legend_columns([h.get_label() for h in handles], width - 0.6)
     band = 0.25 * math.ceil(len(handles) / ncol) + 0.2  # inches

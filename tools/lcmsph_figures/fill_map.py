@@ -55,6 +55,27 @@ class LatticeMap:
         return (self.x0 + self.dx * (np.arange(nx + 1) - 0.5),
                 self.y0 + self.dx * (np.arange(ny + 1) - 0.5))
 
+    def mask_of(self, px, py) -> np.ndarray:
+        """(ny, nx) bool: True at the nodes of this map at the points (px, py), such as the
+        nodes of one dry spot in dry_spots.csv. Raises NotALatticeError if a point is not one of
+        the map's nodes, so that an outline is never drawn on a lattice it does not belong to."""
+        fi = (np.asarray(px, dtype=float) - self.x0) / self.dx
+        fj = (np.asarray(py, dtype=float) - self.y0) / self.dx
+        i, j = np.rint(fi).astype(int), np.rint(fj).astype(int)
+        ny, nx = self.node.shape
+        off = ((np.abs(fi - i) > 0.05) | (np.abs(fj - j) > 0.05) | (i < 0) | (i >= nx) | (j < 0)
+               | (j >= ny))
+        if off.any() or not self.node[j, i].all():
+            raise NotALatticeError("the nodes are not nodes of fill_time.csv's lattice")
+        mask = np.zeros(self.node.shape, dtype=bool)
+        mask[j, i] = True
+        return mask
+
+    def unwetted_at(self, t: float) -> np.ndarray:
+        """(ny, nx) bool: the cavity nodes not yet wetted at time t (fill time > t, or never)."""
+        with np.errstate(invalid="ignore"):
+            return self.node & ~(self.t <= t)
+
     def sample(self, px, py, min_weight: float = 0.24) -> np.ndarray:
         """Fill time at points, bilinear over the surrounding nodes that hold a value, with the
         weights of the others (no node, never wetted) left out and the rest renormalised; nan
@@ -84,6 +105,23 @@ class LatticeMap:
         good = wsum >= min_weight * (1 - 1e-9)
         out[good] = acc[good] / wsum[good]
         return out
+
+
+def grow_within(seed: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """The nodes of `region` (a bool grid) joined to `seed` through side neighbours, as the
+    simulator joins the nodes of a dry spot; by repeated one-node dilation, which takes as many
+    steps as the component is long and needs no image library."""
+    comp = seed & region
+    while True:
+        grown = comp.copy()
+        grown[1:, :] |= comp[:-1, :]
+        grown[:-1, :] |= comp[1:, :]
+        grown[:, 1:] |= comp[:, :-1]
+        grown[:, :-1] |= comp[:, 1:]
+        grown &= region
+        if np.array_equal(grown, comp):
+            return comp
+        comp = grown
 
 
 class NotALatticeError(ValueError):

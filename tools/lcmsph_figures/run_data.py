@@ -6,11 +6,13 @@
     run.summary["status"], run.case["preform"]["porosity"]
     run.fill_time                                          # FillTimeNodes or None
     run.sensor_series                                      # sensors.csv columns, or None
+    run.dry_spots, run.dry_spot_nodes                      # summary.json's dry_spots, dry_spots.csv
     for frame in run.snapshots(): snap = run.load_snapshot(frame)
 
 Every problem with a file raises RunDataError, whose message names the file. Optional files
 that are missing (summary.json, fill_time.csv, sensors.csv, the snapshots) are not errors: load_run leaves
-the matching attribute empty and adds a line to `run.notes`.
+the matching attribute empty and adds a line to `run.notes`. The dry spots only annotate figures,
+so a malformed summary.json entry or dry_spots.csv is left out with a note instead of an error.
 """
 
 from __future__ import annotations
@@ -51,6 +53,55 @@ class FillTimeNodes:
 
 
 @dataclass
+class DrySpot:
+    """One entry of summary.json's dry_spots: a pocket of air the resin closed round. `number`
+    counts from 1 for the figures; dry_spots.csv's `spot` column is `number - 1`."""
+
+    number: int
+    formed: float  # s
+    centroid: tuple[float, float]  # m, of its nodes when it was trapped
+    area: float  # m^2, at the end of the run
+    pressure: float  # Pa relative to ambient, of its air at the end
+    max_area: float  # m^2
+    filled: float | None  # s; None if it lasted to the end
+    area_history: np.ndarray  # (n, 2): t in s, area in m^2
+    pressure_history: np.ndarray  # (n, 2): t in s, pressure in Pa
+
+    def exists_at(self, t: float) -> bool:
+        return self.formed <= t and (self.filled is None or self.filled > t)
+
+    def area_at(self, t: float) -> float:
+        """Area at time t, m^2, linear between the recorded samples (the end value without)."""
+        return _history_at(self.area_history, t, self.area)
+
+    def pressure_at(self, t: float) -> float:
+        """Air pressure relative to ambient at time t, Pa, as area_at."""
+        return _history_at(self.pressure_history, t, self.pressure)
+
+
+def _history_at(history: np.ndarray, t: float, fallback: float) -> float:
+    ok = np.isfinite(history).all(axis=1) if history.size else np.zeros(0, dtype=bool)
+    if not ok.any():
+        return fallback
+    return float(np.interp(t, history[ok, 0], history[ok, 1]))
+
+
+@dataclass
+class DrySpotNodes:
+    """dry_spots.csv: the lattice nodes (those of fill_time.csv) inside each dry spot that lasted
+    to the end; spot is the index into summary.json's dry_spots."""
+
+    x: np.ndarray  # m
+    y: np.ndarray  # m
+    spot: np.ndarray  # int
+    path: Path | None = None
+
+    def of_spot(self, index: int) -> tuple[np.ndarray, np.ndarray]:
+        keep = self.spot == index
+        return self.x[keep], self.y[keep]
+
+
+@dataclass
 class SnapshotFrame:
     """One entry of particles.pvd."""
 
@@ -71,6 +122,8 @@ class RunData:
     fill_time: FillTimeNodes | None = None
     sensor_series: dict[str, np.ndarray] | None = None  # sensors.csv columns by name
     sensor_path: Path | None = None
+    dry_spots: list[DrySpot] = field(default_factory=list)  # summary.json's dry_spots
+    dry_spot_nodes: DrySpotNodes | None = None  # dry_spots.csv
     notes: list[str] = field(default_factory=list)
     _frames: list[SnapshotFrame] | None = None
 
@@ -291,6 +344,75 @@ def read_sensors(path: Path, notes: list[str]) -> dict[str, np.ndarray]:
     return cols
 
 
+def read_dry_spots(summary: dict, path: Path, notes: list[str]) -> list[DrySpot]:
+    """summary.json's dry_spots (none if the key is missing: a run from before they were
+    recorded). An entry without a usable formed_s, centroid_m, area_m2 or pressure_pa is left out
+    with a note; the figures number the others as in the file."""
+    entries = summary.get("dry_spots")
+    if entries is None:
+        return []
+    if not isinstance(entries, list):
+        notes.append(f"{path}: dry_spots is not a list: dry spots left out of the figures")
+        return []
+    spots = []
+    for k, entry in enumerate(entries):
+        try:
+            spots.append(_dry_spot(k + 1, entry))
+        except (AttributeError, TypeError, ValueError, KeyError, IndexError):
+            notes.append(f"{path}: dry_spots[{k}] is malformed: left out of the figures")
+    return spots
+
+
+def _dry_spot(number: int, entry: dict) -> DrySpot:
+    def num(v) -> float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ValueError("not a finite number")
+        return float(v)
+
+    def history(key: str) -> np.ndarray:
+        rows = entry.get(key) or []
+        return np.array([[num(t), num(v)] for t, v in rows], dtype=float).reshape(-1, 2)
+
+    cx, cy = entry["centroid_m"]
+    filled = entry.get("filled_s")
+    return DrySpot(number=number, formed=num(entry["formed_s"]), centroid=(num(cx), num(cy)),
+                   area=num(entry["area_m2"]), pressure=num(entry["pressure_pa"]),
+                   max_area=num(entry.get("max_area_m2", entry["area_m2"])),
+                   filled=None if filled is None else num(filled),
+                   area_history=history("area_history"),
+                   pressure_history=history("pressure_history"))
+
+
+def read_dry_spot_nodes(path: Path) -> DrySpotNodes:
+    """dry_spots.csv: x_m, y_m and the spot's index (a whole number >= 0) per node."""
+    _, cols = read_csv_columns(path)
+    missing = [c for c in ("x_m", "y_m", "spot") if c not in cols]
+    if missing:
+        raise RunDataError(f"{path}: no column {', '.join(missing)}")
+    x, y, spot = cols["x_m"], cols["y_m"], cols["spot"]
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise RunDataError(f"{path}: x_m and y_m must be finite")
+    if not np.all((spot >= 0) & (spot == np.round(spot))):
+        raise RunDataError(f"{path}: spot must be a whole number >= 0")
+    return DrySpotNodes(x, y, spot.astype(int), path)
+
+
+def _dry_spot_nodes_or_note(path: Path, spots: list[DrySpot],
+                            notes: list[str]) -> DrySpotNodes | None:
+    """dry_spots.csv if it is there and readable; else None, with a note where summary.json says
+    some spot lasted to the end (and so the file should list its nodes)."""
+    csv_path = path / "dry_spots.csv"
+    if not csv_path.is_file():
+        if any(s.filled is None for s in spots):
+            notes.append(f"no dry_spots.csv in {path}: dry-spot outlines left out")
+        return None
+    try:
+        return read_dry_spot_nodes(csv_path)
+    except RunDataError as e:
+        notes.append(f"{e}: dry-spot outlines left out")
+        return None
+
+
 def _sensors_path(path: Path) -> Path | None:
     """sensors.csv, else the sensors.csv.partial of a run that has not ended; None if neither."""
     for name in ("sensors.csv", "sensors.csv.partial"):
@@ -301,7 +423,8 @@ def _sensors_path(path: Path) -> Path | None:
 
 def load_run(path: Path | str) -> RunData:
     """Read a run directory: timeseries.csv and case.toml (required), summary.json,
-    fill_time.csv and sensors.csv (optional). Snapshots are listed and read on demand."""
+    fill_time.csv, sensors.csv and dry_spots.csv (optional). Snapshots are listed and read on
+    demand."""
     path = Path(path)
     if not path.exists():
         raise RunDataError(f"run directory {path} does not exist")
@@ -339,6 +462,9 @@ def load_run(path: Path | str) -> RunData:
     fill_time = read_fill_time(ft_path) if ft_path.is_file() else None
     sensor_path = _sensors_path(path)
     sensor_series = read_sensors(sensor_path, notes) if sensor_path else None
+    dry_spots = read_dry_spots(summary, summary_path, notes)
+    dry_spot_nodes = _dry_spot_nodes_or_note(path, dry_spots, notes)
     return RunData(path=path, name=path.resolve().name, series=series, columns=columns,
                    summary=summary, case=case, mold=mold, fill_time=fill_time,
-                   sensor_series=sensor_series, sensor_path=sensor_path, notes=notes)
+                   sensor_series=sensor_series, sensor_path=sensor_path, dry_spots=dry_spots,
+                   dry_spot_nodes=dry_spot_nodes, notes=notes)
