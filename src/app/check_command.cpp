@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/load_validated_case.hpp"
 #include "geometry/seeding.hpp"
+#include "physics/capillary_csf.hpp"
 #include "solvers/wcsph_solver.hpp"
 
 namespace lcmsph::app {
@@ -55,12 +56,16 @@ void print_gates(const Case& c) {
 
 // The preform and each zone: porosity and permeability (principal values and angle when anisotropic).
 void print_preform(const Case& c) {
-  const auto describe = [](const PreformProperties& p) {
+  const auto describe = [&c](const PreformProperties& p) {
     const std::string k = p.isotropic() ? fmt::format("K = {:.4g} m^2", p.permeability)
                                         : fmt::format("K1 = {:.4g} m^2 at {:.4g} deg, K2 = {:.4g} m^2 (K1/K2 = {:.3g})",
                                                       p.permeability, p.angle_deg, p.permeability_2,
                                                       p.permeability / p.permeability_2);
-    return fmt::format("eps = {:.4g}, {}", p.porosity, k);
+    // Capillary "auto" gives each zone's front its own p_c (eqs. 3-4 from its K and eps).
+    const std::string pc = c.capillary.mode == CapillaryMode::automatic && !c.zones.empty()
+                               ? fmt::format(", p_c = {:.4g} Pa", preform_capillary_pressure(c, p))
+                               : std::string();
+    return fmt::format("eps = {:.4g}, {}{}", p.porosity, k, pc);
   };
   fmt::print("  preform            {}\n", describe(c.preform));
   for (const ZoneSpec& z : c.zones)

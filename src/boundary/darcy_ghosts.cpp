@@ -211,7 +211,8 @@ void set_surface_ghost_pressures(Particles& P, const NeighbourLists& lists, cons
       }
     }
     const double air = s.trapped_air != nullptr ? s.trapped_air->gauge_pressure_at({P.x[a], P.y[a]}) : 0.0;
-    P.p[a] = s.capillary_pressure + air + dot(grad, offset) + 0.5 * s.spacing * norm(grad);
+    const double capillary = s.region_capillary != nullptr ? (*s.region_capillary)[(*s.region)[r]] : s.capillary_pressure;
+    P.p[a] = capillary + air + dot(grad, offset) + 0.5 * s.spacing * norm(grad);
   }
 }
 

@@ -41,12 +41,16 @@ struct SurfacePressure {
   const std::vector<Tensor2>* resistance = nullptr;
   // The air trapped in dry spots: its gauge pressure is added to p_c round each body. May be null.
   const TrappedAir* trapped_air = nullptr;
+  // Zones whose front has its own p_c: p_c per region and each particle's region; the front of a ghost
+  // is at the p_c of its nearest resin particle's region. May be null (capillary_pressure everywhere).
+  const std::vector<double>* region_capillary = nullptr;
+  const std::vector<std::uint16_t>* region = nullptr;
 };
 
 // Sets every ghost's pressure from its nearest resin particle r (through the neighbour lists):
 //   unwetted cavity: p = p_c + p_air + grad p_r . (x - x_r) + (dx / 2) |grad p_r|   (the front is the
-//     isobar p = p_c + p_air, p_air the trapped air's gauge pressure at the ghost (0 where vented), and
-//     its normal is -grad p / |grad p|, half a spacing ahead of r);
+//     isobar p = p_c + p_air, p_c that of r's region, p_air the trapped air's gauge pressure at the ghost
+//     (0 where vented), and its normal is -grad p / |grad p|, half a spacing ahead of r);
 //   behind a vent the resin has reached (r within a spacing of the vent line): p = -s grad p_r . n,
 //     s the depth behind the vent line, n its inward normal (ambient pressure on the line);
 //   behind a vent not reached yet: as unwetted cavity (it is air);

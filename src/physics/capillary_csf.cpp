@@ -5,13 +5,15 @@
 
 namespace lcmsph {
 
-double case_capillary_pressure(const Case& c) {
+double case_capillary_pressure(const Case& c) { return preform_capillary_pressure(c, c.preform); }
+
+double preform_capillary_pressure(const Case& c, const PreformProperties& preform) {
   switch (c.capillary.mode) {
     case CapillaryMode::off: return 0.0;
     case CapillaryMode::fixed: return c.capillary.pressure;
     case CapillaryMode::automatic:
       return capillary_pressure_from_pores(c.resin.surface_tension, c.resin.contact_angle_deg,
-                                           c.preform.permeability, c.preform.porosity);
+                                           std::sqrt(preform.permeability * preform.permeability_2), preform.porosity);
   }
   return 0.0;
 }
@@ -46,6 +48,22 @@ void add_capillary_force(const Particles& P, double pc, FlowFields& F) {
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
+    const double scale = share * pc / P.rho[i];
+    F.ax[i] += scale * F.normal_x[i];
+    F.ay[i] += scale * F.normal_y[i];
+  }
+}
+
+void add_zone_capillary_force(const Particles& P, const std::vector<std::uint16_t>& region,
+                              const std::vector<double>& jump, FlowFields& F) {
+  constexpr double share = 2.0;  // as add_capillary_force
+  if (jump.empty()) return;
+  const std::size_t n = P.size();
+#pragma omp for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    const double pc = jump[region[i]];
+    if (pc == 0.0) continue;
     const double scale = share * pc / P.rho[i];
     F.ax[i] += scale * F.normal_x[i];
     F.ay[i] += scale * F.normal_y[i];

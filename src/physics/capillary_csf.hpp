@@ -1,4 +1,7 @@
 #pragma once
+#include <cstdint>
+#include <vector>
+
 #include "boundary/air_lattice.hpp"
 #include "physics/flow_fields.hpp"
 #include "case/case.hpp"
@@ -11,8 +14,13 @@ double capillary_pressure_from_pores(double surface_tension, double contact_angl
                                      double porosity);
 
 // The case's p_c relative to ambient, the pressure at the front: 0 when off, the imposed value, or
-// eqs. (3)-(4) for "auto" (whatever capillary.method carries it).
+// eqs. (3)-(4) for "auto" (whatever capillary.method carries it), from the bulk [preform].
 double case_capillary_pressure(const Case& c);
+
+// p_c at a front in the preform `preform` (a [[zone]]'s or the bulk's): eqs. (3)-(4) from its own K and
+// eps for "auto" (K = sqrt(K1 K2) where anisotropic: the pore radius of the isotropic equivalent), else
+// as case_capillary_pressure.
+double preform_capillary_pressure(const Case& c, const PreformProperties& preform);
 
 // Eq. (19) colour gradient at particle i: n_i = sum_j V_j (c_j - c_i) grad_i W_ij, with c = 1 for resin,
 // walls and gate buffer and c = 0 for the virtual (air) particles, so only the air contributes:
@@ -30,5 +38,11 @@ void compute_colour_gradients(const Particles& particles, const AirLattice& air,
 // half of the surface delta lies on the air side of the front, where no particle carries momentum: the
 // factor 2 makes the resin pressure at the front p_c (eq. 6) and not p_c / 2.
 void add_capillary_force(const Particles& particles, double capillary_pressure, FlowFields& fields);
+
+// Zones whose front has another p_c than the bulk's (capillary "auto" in a zone of other K or eps):
+// eq. (18) with the jump jump[region[i]], the zone's p_c less the bulk's (which the background pressure
+// or add_capillary_force carries), added as 2 jump n / rho_i. No-op when `jump` is empty.
+void add_zone_capillary_force(const Particles& particles, const std::vector<std::uint16_t>& region,
+                              const std::vector<double>& jump, FlowFields& fields);
 
 }  // namespace lcmsph

@@ -9,6 +9,7 @@
 #include "boundary/darcy_ghosts.hpp"
 #include "solvers/darcy_preform_setup.hpp"
 #include "geometry/seeding.hpp"
+#include "physics/capillary_csf.hpp"
 #include "physics/darcy_velocity.hpp"
 #include "physics/darcy_shifting.hpp"
 
@@ -36,6 +37,10 @@ DarcySolver::DarcySolver(const Case& c)
   const ModelParameters& model = derived_.model;
   const double dx = model.spacing;
   capillary_pressure_ = model.capillary_pressure;
+  for (std::size_t r = 0; r < preform_.regions().size(); ++r)
+    region_capillary_.push_back(preform_capillary_pressure(c, preform_.map().properties(r)));
+  if (std::all_of(region_capillary_.begin(), region_capillary_.end(), [&](double p) { return p == capillary_pressure_; }))
+    region_capillary_.clear();
   courant_ = c.darcy.courant;
   scheduled_gates_ = !gates_are_constant(c.gates);
   for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
@@ -110,7 +115,10 @@ void DarcySolver::assign_roles() {
   for (std::size_t k = 0; k < columns.size(); ++k) {
     const std::size_t g = columns[k].gate;
     if (!gates_.pressure_driven(k)) continue;
-    const double steepest = std::max(columns[k].pressure - capillary_pressure_, 0.0) / model.spacing;
+    const double lowest_front = region_capillary_.empty()
+                                    ? capillary_pressure_
+                                    : *std::min_element(region_capillary_.begin(), region_capillary_.end());
+    const double steepest = std::max(columns[k].pressure - lowest_front, 0.0) / model.spacing;
     const double measured = std::clamp(gate_flux[g] / gate_width[g] / gate_preform_[g].mobility, 0.0, steepest);
     if (gate_slope_[g] < 0.0) gate_slope_[g] = measured;
     else if (k == 0 || columns[k - 1].gate != g) gate_slope_[g] += kGateSlopeRelaxation * (measured - gate_slope_[g]);
@@ -166,6 +174,10 @@ void DarcySolver::solve_pressure(bool with_density_correction) {
     SurfacePressure surface{capillary_pressure_, model.spacing, model.darcy_coefficient(), rho_g};
     if (!preform_.uniform() || preform_.anisotropic()) surface.resistance = &preform_fields_.resistance;
     if (trapped_air_.live_bodies() > 0) surface.trapped_air = &trapped_air_;
+    if (!region_capillary_.empty()) {
+      surface.region_capillary = &region_capillary_;
+      surface.region = &preform_fields_.region;
+    }
     set_surface_ghost_pressures(P, lists_, mold_, surface);
   }
   {

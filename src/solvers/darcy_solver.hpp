@@ -114,6 +114,9 @@ class DarcySolver final : public FillSolver {
   double lattice_density_ = 1.0;  // sum over the lattice of dx^2 W: sigma of resin at rest
 
   double capillary_pressure_ = 0.0;
+  // Per region (the bulk, then each zone): p_c at a front there (capillary "auto" takes each region's
+  // K and eps); empty when it is the same everywhere.
+  std::vector<double> region_capillary_;
   double courant_ = 0.25, shifting_ = 0.0, end_time_ = 0.0;
   std::optional<double> max_time_step_;
   double dt_ = 0.0, time_ = 0.0;

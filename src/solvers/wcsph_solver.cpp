@@ -33,6 +33,10 @@ WcsphSolver::WcsphSolver(const Case& c)
       preform_(c.preform, c.zones, c.resin.viscosity),
       porous_(!preform_.uniform() || preform_.anisotropic()) {
   trapped_air_wanted_ = c.air.models_trapped_air();
+  for (std::size_t r = 0; r < preform_.regions().size(); ++r)
+    zone_capillary_jump_.push_back(preform_capillary_pressure(c, preform_.map().properties(r)) - derived_.model.capillary_pressure);
+  if (std::all_of(zone_capillary_jump_.begin(), zone_capillary_jump_.end(), [](double j) { return j == 0.0; }))
+    zone_capillary_jump_.clear();
   for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
   const ModelParameters& model = derived_.model;
   const double dx = model.spacing;
@@ -69,7 +73,7 @@ WcsphSolver::WcsphSolver(const Case& c)
 }
 
 bool WcsphSolver::needs_air_lattice() const {
-  return derived_.model.capillary_jump() != 0.0 || shifting_coefficient_ > 0.0;
+  return derived_.model.capillary_jump() != 0.0 || !zone_capillary_jump_.empty() || shifting_coefficient_ > 0.0;
 }
 
 void WcsphSolver::rebuild_neighbours() {
@@ -130,7 +134,8 @@ void WcsphSolver::evaluate_rates() {
   } else {
     add_symmetric_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
   }
-  if (model.capillary_jump() != 0.0) compute_colour_gradients(P, air_, kernel_, model.gradient_correction, F);
+  if (model.capillary_jump() != 0.0 || !zone_capillary_jump_.empty())
+    compute_colour_gradients(P, air_, kernel_, model.gradient_correction, F);
   if (model.viscous == ViscosityForm::strain_rate) {
     strain_rate(P, lists_, pair_kernels_, F);
     prepare_viscous_factors(P, F);
@@ -140,12 +145,14 @@ void WcsphSolver::evaluate_rates() {
   add_forchheimer_drag(P, model, F);
   if (F.porous()) {
     add_capillary_force(P, model.capillary_jump(), F);
+    add_zone_capillary_force(P, preform_fields_.region, zone_capillary_jump_, F);
     add_trapped_air_force(P, air_, trapped_air_, kernel_, model.gradient_correction, F);
     scale_to_intrinsic_density(P, F);
     add_gravity(P, model.gravity, F);
   } else {
     add_gravity(P, model.gravity, F);
     add_capillary_force(P, model.capillary_jump(), F);
+    add_zone_capillary_force(P, preform_fields_.region, zone_capillary_jump_, F);
     add_trapped_air_force(P, air_, trapped_air_, kernel_, model.gradient_correction, F);
   }
   }  // omp parallel

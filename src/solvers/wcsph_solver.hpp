@@ -75,7 +75,9 @@ class WcsphSolver final : public FillSolver {
   std::unique_ptr<GateInflow> inflow_;
   AirLattice air_;
   TrappedAir trapped_air_;
-  bool trapped_air_wanted_ = false;  // the case models trapped air (the air lattice is then needed)
+  bool trapped_air_wanted_ = false;
+  // Per region: its front's p_c less the bulk's (capillary "auto" in zones); empty when all are 0.
+  std::vector<double> zone_capillary_jump_;  // the case models trapped air (the air lattice is then needed)
   Particles particles_;  // walls first (never moved or removed), then gate buffer and resin
   std::vector<Vec2> wall_normals_;
   NeighbourLists lists_;

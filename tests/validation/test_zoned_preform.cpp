@@ -15,10 +15,12 @@
 #include <sstream>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "case/case_loader.hpp"
 #include "darcy_fill_oracle.hpp"
+#include "physics/capillary_csf.hpp"
 #include "physics/permeability_tensor.hpp"
 #include "solvers/darcy_solver.hpp"
 #include "solvers/wcsph_solver.hpp"
@@ -120,6 +122,50 @@ void check_porosity_and_permeability_step(const std::string& solver_name, double
 
 TEST(ZonedPreform, DarcyStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("darcy", 0.15, true); }
 TEST(ZonedPreform, WcsphStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("wcsph", 0.04, false); }
+
+// Capillary pressure per zone ("auto", eqs. 3-4 from each region's own K and eps): a non-wetting melt
+// (gamma 1 N/m, theta 140 degrees, as in metal infiltration) through the same step, against the same
+// strip with capillarity off. At a velocity gate the flow is the same, so the gate pressures differ by
+// the p_c of the zone the front is in: +12.1 kPa in the bulk, +19.8 kPa in the zone (with a uniform p_c
+// the Darcy solver's shift is exact to the pascal). The strips' particles part ways in the last bits
+// once the front's pressure jumps at the step, and the drops (some 300 kPa on the Darcy solver's 8 cm)
+// then differ by a few hundred Pa from step to step: the shift is averaged over the steps while the
+// front crosses each zone's middle.
+void check_zone_capillary_pressure(const std::string& solver_name, double L) {
+  const std::string half = std::to_string(L / 2), far = std::to_string(L + 0.01);
+  const std::string zone = "[[zone]]\nname = \"dense\"\npoints = [[" + half + ", -0.01], [" + far + ", -0.01], [" + far +
+                           ", 0.014], [" + half + ", 0.014]]\nporosity = " + fmt::format("{:g}", kEps2) +
+                           "\npermeability = " + fmt::format("{:g}", kK2) + "\n";
+  // A fixed step for the Darcy solver (below its Courant limit, 3 ms in the zone) so that both strips
+  // step through the same times; the weakly compressible one's is fixed by its sound speed.
+  std::vector<std::string> without = {"resin.surface_tension=1.0", "resin.contact_angle=140.0", "darcy.max_time_step=0.001"};
+  std::vector<std::string> with = without;
+  with.push_back("capillary.pressure=auto");
+  const auto solver = make_solver(strip(solver_name, L, with, zone));
+  const auto reference = make_solver(strip(solver_name, L, without, zone));
+  const double pc1 = lcmsph::capillary_pressure_from_pores(1.0, 140.0, 1e-9, 0.5);
+  const double pc2 = lcmsph::capillary_pressure_from_pores(1.0, 140.0, kK2, kEps2);
+  for (const auto& [from, to, pc] : {std::tuple{0.15 * L, 0.40 * L, pc1}, std::tuple{0.60 * L, 0.90 * L, pc2}}) {
+    run_to(*solver, from);
+    double sum = 0.0;
+    int steps = 0;
+    while (solver->diagnostics().front_xmax < to) {
+      solver->step();
+      while (reference->time() < solver->time() - 1e-12) reference->step();
+      ASSERT_NEAR(reference->time(), solver->time(), 1e-12);
+      sum += solver->diagnostics().gate_pressures[0] - reference->diagnostics().gate_pressures[0];
+      ++steps;
+    }
+    const double shift = sum / steps;
+    std::printf("[ %s zone capillary ] front from %.0f to %.0f mm: gate pressure shifted by %.0f Pa on average over %d "
+                "steps, p_c of its zone %.0f Pa (%+.2f %%)\n", solver_name.c_str(), 1e3 * from, 1e3 * to, shift, steps,
+                pc, 100.0 * (shift / pc - 1.0));
+    EXPECT_NEAR(shift, pc, 0.02 * pc);
+  }
+}
+
+TEST(ZonedPreform, DarcyCapillaryPressureOfTheZoneTheFrontIsIn) { check_zone_capillary_pressure("darcy", 0.08); }
+TEST(ZonedPreform, WcsphCapillaryPressureOfTheZoneTheFrontIsIn) { check_zone_capillary_pressure("wcsph", 0.04); }
 
 // K1 = 2e-9 at 30 degrees to the strip, K2 = 5e-10: (K^-1)_xx = cos^2/K1 + sin^2/K2.
 void check_rotated_tensor(const std::string& solver_name, double L) {
