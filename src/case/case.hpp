@@ -12,6 +12,9 @@ namespace lcmsph {
 enum class KernelType { quartic, wendland_c2 };
 enum class DarcyForm { local, smoothed };          // local: -eps mu v_i/(K rho_i); smoothed: eq. (10) 3rd term
 enum class ViscosityForm { strain_rate, off };     // strain_rate: eq. (10) 2nd term with eq. (12)
+// symmetric: eq. (10) 1st term as the paper writes it; consistent: physics/pressure_gradient's form for
+// zoned porosity; automatic: consistent where a zone's porosity differs and no capillary jump is at the front.
+enum class PressureGradientForm { automatic, symmetric, consistent };
 enum class CapillaryMode { off, automatic, fixed };  // automatic: eqs. (3)-(4)
 
 struct Polygon {
@@ -75,9 +78,13 @@ struct SphSettings {
   std::optional<double> time_step;         // s; CFL/viscous/drag limits when absent
   double cfl = 0.25;                       // C of dt = C h / (c_s + |v|max)
   DarcyForm darcy = DarcyForm::local;
+  PressureGradientForm pressure_gradient = PressureGradientForm::automatic;
   ViscosityForm viscosity = ViscosityForm::strain_rate;
   int wall_layers = 0;                     // 0: enough layers to cover the kernel support
   double shifting = 0.0;                   // A of the particle shifting dr = -A h |v| dt grad C; 0: off
+  // delta of delta-SPH's density diffusion (physics/density_diffusion); 0: off. Absent: 0.1 where a
+  // zone's porosity differs from the bulk's (its consistent pressure gradient needs it), else off.
+  std::optional<double> density_diffusion;
 };
 
 struct Circle {

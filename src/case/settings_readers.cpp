@@ -145,6 +145,11 @@ SphSettings read_sph(const TableReader& sph) {
       settings.viscosity);
   settings.wall_layers = sph.integer_or("wall_layers", settings.wall_layers, 0);
   settings.shifting = sph.number_or("shifting", settings.shifting, Interval::closed(0.0, 20.0));
+  settings.pressure_gradient = sph.choice_or<PressureGradientForm>(
+      "pressure_gradient",
+      {{"auto", PressureGradientForm::automatic}, {"symmetric", PressureGradientForm::symmetric}, {"consistent", PressureGradientForm::consistent}},
+      settings.pressure_gradient);
+  settings.density_diffusion = sph.optional_number("density_diffusion", Interval::closed(0.0, 0.5));
   return settings;
 }
 

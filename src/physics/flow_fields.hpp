@@ -25,6 +25,10 @@ struct FlowFields {
   std::vector<double> ax, ay, drho;
   // grad C of particle shifting (resin).
   std::vector<double> shift_x, shift_y;
+  // Renormalised gradient of the intrinsic density, for the density diffusion (resin).
+  std::vector<double> density_gradient_x, density_gradient_y;
+  // 1 where a resin particle's support is complete (no front within it; walls count), for the same.
+  std::vector<double> full_support;
   // Zoned or anisotropic preforms only (all empty for one isotropic preform, whose numbers are in
   // ModelParameters). Per particle: s = eps / eps_bulk, the solver carrying rho* = s rho, the resin mass
   // per mixture volume over the bulk's (model.md, "Porosity that varies in space": a particle crossing
@@ -36,7 +40,7 @@ struct FlowFields {
   bool porous() const { return !porosity_scale.empty(); }
 
   void resize(std::size_t n) {
-    for (auto* v : {&visc_vx, &visc_vy, &phi_xx, &phi_xy, &phi_yy, &normal_x, &normal_y, &ax, &ay, &drho, &shift_x, &shift_y, &volume,
+    for (auto* v : {&visc_vx, &visc_vy, &phi_xx, &phi_xy, &phi_yy, &normal_x, &normal_y, &ax, &ay, &drho, &shift_x, &shift_y, &density_gradient_x, &density_gradient_y, &full_support, &volume,
                    &p_over_rho2, &inv_rho2, &sxx_over_rho2, &sxy_over_rho2, &syy_over_rho2, &borrow_inv_rho2})
       v->assign(n, 0.0);
   }

@@ -3,8 +3,30 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/vec2.hpp"
+#include "sph/gradient_moment.hpp"
 
 namespace lcmsph {
+
+namespace {
+
+// sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij, the pressures of wall pairs clipped at zero.
+Vec2 symmetric_sum(const Particles& P, const NeighbourLists& lists, const PairKernels& K, const FlowFields& F, std::size_t i) {
+  const double pi_term = F.p_over_rho2[i];
+  const double pi_term_wall = std::max(pi_term, 0.0);
+  double sx = 0.0, sy = 0.0;
+  for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+    const std::uint32_t j = lists.indices[k];
+    // A wall only pushes: in tension (p < 0) the symmetric term would pull resin into it.
+    const bool wall = P.kind[j] == ParticleKind::wall;
+    const double c = P.m[j] * (wall ? pi_term_wall + std::max(F.p_over_rho2[j], 0.0) : pi_term + F.p_over_rho2[j]);
+    sx += c * K.grad_x[k];
+    sy += c * K.grad_y[k];
+  }
+  return {sx, sy};
+}
+
+}  // namespace
 
 void add_symmetric_pressure_gradient(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
                                      double correction, FlowFields& F) {
@@ -12,19 +34,9 @@ void add_symmetric_pressure_gradient(const Particles& P, const NeighbourLists& l
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
-    const double pi_term = F.p_over_rho2[i];
-    const double pi_term_wall = std::max(pi_term, 0.0);
-    double sx = 0.0, sy = 0.0;
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists.indices[k];
-      // A wall only pushes: in tension (p < 0) the symmetric term would pull resin into it.
-      const bool wall = P.kind[j] == ParticleKind::wall;
-      const double c = P.m[j] * (wall ? pi_term_wall + std::max(F.p_over_rho2[j], 0.0) : pi_term + F.p_over_rho2[j]);
-      sx += c * K.grad_x[k];
-      sy += c * K.grad_y[k];
-    }
-    F.ax[i] -= correction * sx;
-    F.ay[i] -= correction * sy;
+    const Vec2 s = symmetric_sum(P, lists, K, F, i);
+    F.ax[i] -= correction * s.x;
+    F.ay[i] -= correction * s.y;
   }
 }
 
@@ -35,26 +47,48 @@ void correct_pressure_gradient_by_moments(const Particles& P, const NeighbourLis
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
-    double mxx = 0.0, mxy = 0.0, myx = 0.0, myy = 0.0;
+    GradientMoment M;
     for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
       const std::uint32_t j = lists.indices[k];
-      const double v = P.m[j] / P.rho[j];
-      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-      mxx += v * dx * K.grad_x[k];
-      mxy += v * dx * K.grad_y[k];
-      myx += v * dy * K.grad_x[k];
-      myy += v * dy * K.grad_y[k];
+      M.add(P.m[j] / P.rho[j], P.x[j] - P.x[i], P.y[j] - P.y[i], K.grad_x[k], K.grad_y[k]);
     }
-    // With grad_i W = W' (x_i - x_j) / r and W' < 0, M is +moment I on the lattice.
-    const double det = mxx * myy - mxy * myx;
-    const bool complete = std::abs(mxx / lattice_moment - 1.0) < 0.2 && std::abs(myy / lattice_moment - 1.0) < 0.2 && det > 0.0;
-    const double ax = F.ax[i], ay = F.ay[i];
-    if (complete) {  // a = M^-T a: the symmetric sum's error is along the gradient's direction
-      F.ax[i] = (myy * ax - myx * ay) / det;
-      F.ay[i] = (-mxy * ax + mxx * ay) / det;
+    if (M.complete(lattice_moment)) {  // a = M^-T a: the symmetric sum's error is along the gradient's direction
+      const Vec2 a = M.solve_transposed(F.ax[i], F.ay[i]);
+      F.ax[i] = a.x;
+      F.ay[i] = a.y;
     } else {
-      F.ax[i] = correction * ax;
-      F.ay[i] = correction * ay;
+      F.ax[i] *= correction;
+      F.ay[i] *= correction;
+    }
+  }
+}
+
+void add_consistent_pressure_gradient(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
+                                      double correction, double ordering_pressure, FlowFields& F) {
+  const std::size_t n = P.size();
+  const double lattice_moment = 1.0 / correction;
+#pragma omp for schedule(static, 256)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    GradientMoment M;
+    double dx_sum = 0.0, dy_sum = 0.0, ox = 0.0, oy = 0.0;
+    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+      const std::uint32_t j = lists.indices[k];
+      const double v = F.volume[j];
+      M.add(v, P.x[j] - P.x[i], P.y[j] - P.y[i], K.grad_x[k], K.grad_y[k]);
+      dx_sum += v * (P.p[j] - P.p[i]) * K.grad_x[k];
+      dy_sum += v * (P.p[j] - P.p[i]) * K.grad_y[k];
+      ox += v * K.grad_x[k];
+      oy += v * K.grad_y[k];
+    }
+    if (M.complete(lattice_moment)) {  // M^T grad p = the difference sum
+      const Vec2 g = M.solve_transposed(dx_sum, dy_sum);
+      F.ax[i] -= (g.x + 2.0 * ordering_pressure * ox) / P.rho[i];
+      F.ay[i] -= (g.y + 2.0 * ordering_pressure * oy) / P.rho[i];
+    } else {
+      const Vec2 s = symmetric_sum(P, lists, K, F, i);
+      F.ax[i] -= correction * s.x;
+      F.ay[i] -= correction * s.y;
     }
   }
 }

@@ -9,8 +9,9 @@ namespace lcmsph {
 //   order p_i / h times the particle disorder: with the inlet at 100 times the pressure drop over one h
 //   (the 1D strip) a few per cent of disorder cost a few per cent of inlet pressure. The first-order
 //   consistent difference form sum_j V_j (p_j - p_i) grad W (with or without the kernel gradient
-//   correction matrix, with mirror ghosts in the air) was tried and abandoned: it lacks the symmetric
-//   form's repulsion that keeps the particles ordered, and the 1D strip went unstable within 0.2 s.
+//   correction matrix, with mirror ghosts in the air) lacks the symmetric form's repulsion that keeps
+//   the particles ordered: alone, the 1D strip went unstable within 0.2 s. Zoned porosity uses it with
+//   a repulsion of its own and the density diffusion (add_consistent_pressure_gradient).
 //   Pairs with a wall particle take the pressures clipped at zero: a wall only pushes. Resin in
 //   tension (a ragged front, capillary suction) would otherwise be pulled through it (measured: a
 //   square mold leaked two particles at a corner at 0.29 s with the quartic).
@@ -27,4 +28,17 @@ void add_symmetric_pressure_gradient(const Particles& particles, const Neighbour
 void correct_pressure_gradient_by_moments(const Particles& particles, const NeighbourLists& lists,
                                           const PairKernels& kernels, double correction, FlowFields& fields);
 
+// Zoned porosity: where a particle's support is complete (as above),
+//   -(1/rho_i) [M_i^-T sum_j V_j (p_j - p_i) grad_i W_ij + 2 p_b sum_j V_j grad_i W_ij],
+// exact for a linear pressure on any arrangement, plus a repulsion at a fixed ordering pressure p_b;
+// elsewhere (the front) the symmetric form times `correction`. The symmetric form's repulsion is
+// 2 p_i sum_j V_j grad W: at the absolute pressure, which where the resin spreads from dx to 1.25 dx
+// across a porosity step (and must be non-uniform) pushed it with some 250 kPa on the 1D strip: its
+// zone gradients were off by +-5 % and swung with each column crossing. With p_b the bulk's Darcy drop
+// over a support at the fastest gate (15 kPa there; measured on the strip: 0 lets the gate pressure
+// run 8 % high, 100 kPa 4-7 % low, 15-20 kPa keep gradients and gate within 1.6 %), and the density
+// diffusion of delta-SPH to damp the noise that the weaker repulsion lets through (without it the
+// gradients were off by up to 15 %).
+void add_consistent_pressure_gradient(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
+                                      double correction, double ordering_pressure, FlowFields& fields);
 }  // namespace lcmsph

@@ -11,10 +11,11 @@
 #include "physics/capillary_csf.hpp"
 #include "physics/continuity.hpp"
 #include "physics/darcy_drag.hpp"
+#include "physics/density_diffusion.hpp"
 #include "physics/equation_of_state.hpp"
 #include "physics/particle_shifting.hpp"
-#include "physics/porosity_scale.hpp"
 #include "physics/pressure_gradient.hpp"
+#include "physics/smooth_preform.hpp"
 #include "physics/trapped_air_force.hpp"
 #include "physics/viscous_stress.hpp"
 #include "solvers/predictor_corrector.hpp"
@@ -39,6 +40,16 @@ WcsphSolver::WcsphSolver(const Case& c)
     zone_capillary_jump_.clear();
   for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
   const ModelParameters& model = derived_.model;
+  // Zoned porosity without a jump at the front: the consistent pressure gradient, which needs the
+  // density diffusion (pressure_gradient.hpp). A CSF jump keeps the symmetric form, and so does the
+  // air of a dry spot while one lives: the consistent interior next to the symmetric front layer
+  // carried a zone's capillary jump 6-25 % high.
+  const bool front_jump = model.capillary_jump() != 0.0 || !zone_capillary_jump_.empty();
+  consistent_gradient_ = c.sph.pressure_gradient == PressureGradientForm::consistent ||
+                         (c.sph.pressure_gradient == PressureGradientForm::automatic && porosity_varies_ && !front_jump);
+  density_diffusion_ = c.sph.density_diffusion.value_or(consistent_gradient_ ? 0.1 : 0.0) * model.smoothing_length * model.sound_speed;
+  // The bulk's Darcy pressure drop over a support at the fastest gate (pressure_gradient.hpp).
+  ordering_pressure_ = model.darcy_coefficient() * derived_.max_gate_velocity * kernel_.support();
   const double dx = model.spacing;
   particle_volume_ = dx * dx;
   dt_ = derived_.time_step;
@@ -56,7 +67,7 @@ WcsphSolver::WcsphSolver(const Case& c)
     particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * particle_volume_,
                          ParticleKind::wall, -1);
   preform_.set_walls(particles_, mold_);
-  if (!preform_.uniform()) smooth_porosity_ = SmoothPorosity(preform_.map(), kernel_, dx, mold_.lower(), mold_.upper());
+  if (!preform_.uniform()) smooth_preform_ = SmoothPreform(preform_.map(), preform_.regions(), kernel_, dx, mold_.lower(), mold_.upper());
   inflow_->seed(particles_, model.rest_density);
   set_gates(initial_gate_states(c.gates));  // a gate that opens later starts closed
   if (porous_) {  // rho* = s rho0 and m = rho* V at rest (the buffer's follow its pressure from the first step)
@@ -128,7 +139,13 @@ void WcsphSolver::evaluate_rates() {
   }
 
   continuity(P, lists_, pair_kernels_, F);
-  if (porosity_varies_) {
+  if (density_diffusion_ > 0.0) {
+    renormalised_density_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
+    add_density_diffusion(P, lists_, pair_kernels_, density_diffusion_, F);
+  }
+  if (consistent_gradient_ && trapped_air_.live_bodies() == 0) {
+    add_consistent_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, ordering_pressure_, F);
+  } else if (porosity_varies_) {
     add_symmetric_pressure_gradient(P, lists_, pair_kernels_, 1.0, F);
     correct_pressure_gradient_by_moments(P, lists_, pair_kernels_, model.gradient_correction, F);
   } else {
@@ -299,10 +316,11 @@ void WcsphSolver::refresh_preform() {
   const bool smooth = !preform_.uniform();
 #pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
-    // Resin reads the smoothed porosity; walls and buffers their region's (their m = rho* V either way).
-    const double eps = smooth && P.kind[i] == ParticleKind::resin ? smooth_porosity_.at({P.x[i], P.y[i]}) : preform_fields_.porosity[i];
+    // Resin reads the smoothed preform; walls and buffers their region's (their m = rho* V either way).
+    const bool smoothed = smooth && P.kind[i] == ParticleKind::resin;
+    const double eps = smoothed ? smooth_preform_.porosity({P.x[i], P.y[i]}) : preform_fields_.porosity[i];
     F.porosity_scale[i] = eps / bulk;
-    F.resistance[i] = preform_fields_.resistance[i];
+    F.resistance[i] = smoothed ? smooth_preform_.resistance({P.x[i], P.y[i]}) : preform_fields_.resistance[i];
     F.forchheimer[i] = preform_.regions()[preform_fields_.region[i]].forchheimer_coefficient;
   }
 }

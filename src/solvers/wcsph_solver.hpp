@@ -15,7 +15,7 @@
 #include "geometry/mold.hpp"
 #include "physics/flow_fields.hpp"
 #include "physics/particle_preform.hpp"
-#include "physics/porosity_scale.hpp"
+#include "physics/smooth_preform.hpp"
 #include "solvers/derived_parameters.hpp"
 #include "solvers/fill_solver.hpp"
 #include "sph/kernel.hpp"
@@ -70,8 +70,11 @@ class WcsphSolver final : public FillSolver {
   ParticlePreform preform_;
   ParticlePreformFields preform_fields_;
   bool porous_ = false;  // zones or an anisotropic preform: per-particle preform in fields_
-  SmoothPorosity smooth_porosity_;  // zoned preforms: the porosity the resin reads
+  SmoothPreform smooth_preform_;  // zoned preforms: the porosity and resistance the resin reads
   bool porosity_varies_ = false;    // a zone's porosity differs from the bulk's
+  double density_diffusion_ = 0.0;  // delta h c_s of the density diffusion (0: off)
+  double ordering_pressure_ = 0.0;  // p_b of the consistent pressure gradient (zoned porosity)
+  bool consistent_gradient_ = false;  // zoned porosity, no capillary jump at the front
   std::unique_ptr<GateInflow> inflow_;
   AirLattice air_;
   TrappedAir trapped_air_;

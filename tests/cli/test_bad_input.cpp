@@ -84,6 +84,8 @@ const std::vector<BadInput>& bad_inputs() {
        {"courant = 1.5"}, {"(0, 1]", "1.5"}},
       {"darcy_unknown_key", "bad/darcy_unknown_key.toml", {}, "darcy.courrant", {"courrant ="},
        {"unknown key", "did you mean 'courant'"}},
+      {"density_diffusion_out_of_range", "bad/density_diffusion_out_of_range.toml", {}, "sph.density_diffusion",
+       {"density_diffusion = 2.0"}, {"2"}},
       // [air]
       {"air_ambient_negative", "bad/air_ambient_negative.toml", {}, "air.ambient_pressure",
        {"ambient_pressure = -1000.0"}, {"-1000"}},

@@ -36,66 +36,15 @@
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
 #include "sph/particles.hpp"
+#include "sph_lattice.hpp"
 
 namespace lcmsph {
 namespace {
 
-constexpr double dx = 1e-3;       // m
-constexpr double ratio = 1.5;     // h / dx
-constexpr double rho0 = 1400.0;   // kg/m^3 (Table 1)
+using namespace test_lattice;
 constexpr double mu = 0.1;        // Pa s
 constexpr double eps = 0.5;
 constexpr double K = 1e-9;        // m^2
-constexpr long n_side = 21;       // 21 x 21 lattice: the centre is 10 dx from every edge
-
-std::string kernel_name(KernelType k) { return k == KernelType::quartic ? "quartic" : "wendland_c2"; }
-
-// A lattice of resin particles on (i dx, j dx), i, j in [0, n_side), with its neighbour lists, pair
-// kernels and fields, evaluated the way WcsphSolver::evaluate_rates does.
-struct Lattice {
-  KernelType type;
-  Kernel kernel;
-  Particles P;
-  NeighbourLists lists;
-  PairKernels pairs;
-  FlowFields F;
-  double moment;  // lattice gradient moment M
-  long reach;     // support in spacings, rounded up
-
-  explicit Lattice(KernelType t, long nx = n_side, long ny = n_side)
-      : type(t), kernel(t, ratio * dx, 2), moment(lattice_gradient_moment(t, ratio)),
-        reach(static_cast<long>(std::ceil(kernel.support() / dx - 1e-9))) {
-    for (long j = 0; j < ny; ++j)
-      for (long i = 0; i < nx; ++i)
-        P.push_back(i * dx, j * dx, 0.0, 0.0, rho0, rho0 * dx * dx, ParticleKind::resin, 0);
-  }
-
-  // Neighbours, kernels, the per-particle factors the solver fills before the terms, and zeroed rates.
-  void prepare() {
-    NeighbourSearchOptions options;
-    options.radius = kernel.support() * 1.1;
-    lists = find_neighbours(P.x, P.y, options);
-    compute_pair_kernels(P, lists, kernel, pairs);
-    F.resize(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.kind[i] == ParticleKind::resin) {
-        F.visc_vx[i] = P.vx[i];
-        F.visc_vy[i] = P.vy[i];
-      }
-      F.volume[i] = P.m[i] / P.rho[i];
-      F.inv_rho2[i] = 1.0 / (P.rho[i] * P.rho[i]);
-      F.p_over_rho2[i] = P.p[i] * F.inv_rho2[i];
-    }
-  }
-
-  // Particles at least `spacings` lattice spacings from every edge of the lattice (nx = ny = n_side).
-  std::vector<std::size_t> interior(long spacings, long nx = n_side, long ny = n_side) const {
-    std::vector<std::size_t> out;
-    for (long j = spacings; j < ny - spacings; ++j)
-      for (long i = spacings; i < nx - spacings; ++i) out.push_back(static_cast<std::size_t>(j * nx + i));
-    return out;
-  }
-};
 
 class PhysicsTerms : public ::testing::TestWithParam<KernelType> {};
 

@@ -76,52 +76,65 @@ double pressure_slope(const FillSolver& solver, double a, double b) {
   return (n * sxp - sx * sp) / (n * sxx - sx * sx);
 }
 
-// Zone 2 (x > L/2): eps 0.4 and K = 3e-10 against the bulk's 0.5 and 1e-9. `pressures`: hold the
-// gradients and the gate pressure to 2 % too (the Darcy solver). The weakly compressible solver's
-// pressures in the lower-porosity zone, where its rows spread to 1.25 dx along the strip, are noisy
-// (tens of kPa from particle to particle on 4 cm): on 4 cm its gradients are 2 % / 9 % low; on 8 cm
-// (2 minutes, README) -2.2 % / +1.3 % with the gate pressure -2.9 %. They are printed, not held.
-void check_porosity_and_permeability_step(const std::string& solver_name, double L, bool pressures) {
+// Zone 2 (x > L/2): eps 0.4 and K = 3e-10 against the bulk's 0.5 and 1e-9. The gradients are
+// measured away from the step (the smoothed preform's reach and the kernel's: a support each side)
+// and from the gate and the front. The weakly compressible solver's columns cross the step, and reach
+// the front, once every dx / U, and its pressures swing at that rate (the resin between the gate and
+// the step breathes: +-4 % in the gradients at one instant, with the density diffusion of delta-SPH
+// that removes the noise from particle to particle): its gradients and gate pressure are the means
+// over one such period, as the single-gate test's wetted area is over a row period.
+void check_porosity_and_permeability_step(const std::string& solver_name, double L, std::vector<std::string> extra) {
   const std::string half = std::to_string(L / 2), far = std::to_string(L + 0.01);
-  const Case c = strip(solver_name, L, {},
+  const Case c = strip(solver_name, L, extra,
                        "[[zone]]\nname = \"dense\"\npoints = [[" + half + ", -0.01], [" + far + ", -0.01], [" + far +
                            ", 0.014], [" + half + ", 0.014]]\nporosity = " + fmt::format("{:g}", kEps2) + "\npermeability = " + fmt::format("{:g}", kK2) + "\n");
   ASSERT_EQ(c.zones.size(), 1u);
   const auto solver = make_solver(c);
   const double U = c.gates[0].velocity, mu = c.resin.viscosity;
   const double eps1 = 0.5, eps2 = kEps2, K1 = 1e-9, K2 = kK2;
+  const double period = solver_name == "wcsph" ? c.sph.spacing / U : 0.0;
   // Front speed per zone, from the times at which it passes 20 %/45 % (zone 1) and 60 %/90 % (zone 2).
   const double t20 = run_to(*solver, 0.20 * L), t45 = run_to(*solver, 0.45 * L);
   const double t60 = run_to(*solver, 0.60 * L), t90 = run_to(*solver, 0.90 * L);
   const double speed1 = 0.25 * L / (t45 - t20), speed2 = 0.30 * L / (t90 - t60);
-  // Gradients away from the step (a support each side) and from the gate and the front.
   const double margin = 0.006;
-  const double g1 = -pressure_slope(*solver, margin, L / 2 - margin);
-  const double g2 = -pressure_slope(*solver, L / 2 + margin, 0.9 * L - margin);
   const double g1_exact = eps1 * U * mu / K1, g2_exact = eps1 * U * mu / K2;
+  // The gate pressure is the two zones' drops in series.
+  const auto gate_exact = [&](double front) { return g1_exact * L / 2 + g2_exact * (front - L / 2); };
+  double g1 = 0.0, g2 = 0.0, gate = 0.0, gate_reference = 0.0;
+  int samples = 0;
+  const double until = solver->time() + period;
+  do {
+    g1 += -pressure_slope(*solver, margin, L / 2 - margin);
+    g2 += -pressure_slope(*solver, L / 2 + margin, 0.9 * L - margin);
+    const lcmsph::FlowDiagnostics d = solver->diagnostics();
+    gate += d.gate_pressures[0];
+    gate_reference += gate_exact(d.front_xmax);
+    ++samples;
+    if (solver->time() < until) solver->step();
+  } while (solver->time() < until);
+  g1 /= samples; g2 /= samples; gate /= samples; gate_reference /= samples;
   std::printf("[ %s step ] front speed %.5f m/s (U %.5f, %+.2f %%) then %.5f (U eps1/eps2 %.5f, %+.2f %%); dp/dx "
-              "%.4g Pa/m (%.4g, %+.2f %%) then %.4g (%.4g, %+.2f %%)\n",
+              "%.4g Pa/m (%.4g, %+.2f %%) then %.4g (%.4g, %+.2f %%) over %d steps\n",
               solver_name.c_str(), speed1, U, 100 * (speed1 / U - 1), speed2, U * eps1 / eps2,
               100 * (speed2 / (U * eps1 / eps2) - 1), g1, g1_exact, 100 * (g1 / g1_exact - 1), g2, g2_exact,
-              100 * (g2 / g2_exact - 1));
+              100 * (g2 / g2_exact - 1), samples);
+  std::printf("[ %s step ] gate %.0f Pa (%.0f, %+.2f %%)\n", solver_name.c_str(), gate, gate_reference,
+              100 * (gate / gate_reference - 1));
   EXPECT_NEAR(speed1, U, 0.02 * U);
   EXPECT_NEAR(speed2, U * eps1 / eps2, 0.02 * U * eps1 / eps2);
-  // The gate pressure is the two zones' drops in series.
+  EXPECT_NEAR(g1, g1_exact, 0.02 * g1_exact);
+  EXPECT_NEAR(g2, g2_exact, 0.02 * g2_exact);
+  EXPECT_NEAR(gate, gate_reference, 0.02 * gate_reference);
   const lcmsph::FlowDiagnostics d = solver->diagnostics();
-  const double gate_exact = g1_exact * L / 2 + g2_exact * (d.front_xmax - L / 2);
-  std::printf("[ %s step ] gate %.0f Pa (%.0f, %+.2f %%)\n", solver_name.c_str(), d.gate_pressures[0], gate_exact,
-              100 * (d.gate_pressures[0] / gate_exact - 1));
-  if (pressures) {
-    EXPECT_NEAR(g1, g1_exact, 0.02 * g1_exact);
-    EXPECT_NEAR(g2, g2_exact, 0.02 * g2_exact);
-    EXPECT_NEAR(d.gate_pressures[0], gate_exact, 0.02 * gate_exact);
-  }
   EXPECT_LT(std::abs(d.mass_balance_error()), 1e-9);
   EXPECT_EQ(d.leaked_particles, 0u);
 }
 
-TEST(ZonedPreform, DarcyStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("darcy", 0.15, true); }
-TEST(ZonedPreform, WcsphStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("wcsph", 0.04, false); }
+TEST(ZonedPreform, DarcyStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("darcy", 0.15, {}); }
+TEST(ZonedPreform, WcsphStripAcrossAPorosityAndPermeabilityStep) {
+  check_porosity_and_permeability_step("wcsph", 0.04, {});
+}
 
 // Capillary pressure per zone ("auto", eqs. 3-4 from each region's own K and eps): a non-wetting melt
 // (gamma 1 N/m, theta 140 degrees, as in metal infiltration) through the same step, against the same
@@ -138,7 +151,10 @@ void check_zone_capillary_pressure(const std::string& solver_name, double L) {
                            "\npermeability = " + fmt::format("{:g}", kK2) + "\n";
   // A fixed step for the Darcy solver (below its Courant limit, 3 ms in the zone) so that both strips
   // step through the same times; the weakly compressible one's is fixed by its sound speed.
-  std::vector<std::string> without = {"resin.surface_tension=1.0", "resin.contact_angle=140.0", "darcy.max_time_step=0.001"};
+  // Both strips with the pressure gradient that the capillary one takes (its CSF jump keeps the
+  // symmetric form; without capillarity the zoned porosity would take the consistent one).
+  std::vector<std::string> without = {"resin.surface_tension=1.0", "resin.contact_angle=140.0", "darcy.max_time_step=0.001",
+                                      "sph.pressure_gradient=\"symmetric\""};
   std::vector<std::string> with = without;
   with.push_back("capillary.pressure=auto");
   const auto solver = make_solver(strip(solver_name, L, with, zone));
