@@ -83,9 +83,9 @@ double pressure_slope(const FillSolver& solver, double a, double b) {
 // the step breathes: +-4 % in the gradients at one instant, with the density diffusion of delta-SPH
 // that removes the noise from particle to particle): its gradients and gate pressure are the means
 // over one such period, as the single-gate test's wetted area is over a row period.
-void check_porosity_and_permeability_step(const std::string& solver_name, double L, std::vector<std::string> extra) {
+void check_porosity_and_permeability_step(const std::string& solver_name, double L) {
   const std::string half = std::to_string(L / 2), far = std::to_string(L + 0.01);
-  const Case c = strip(solver_name, L, extra,
+  const Case c = strip(solver_name, L, {},
                        "[[zone]]\nname = \"dense\"\npoints = [[" + half + ", -0.01], [" + far + ", -0.01], [" + far +
                            ", 0.014], [" + half + ", 0.014]]\nporosity = " + fmt::format("{:g}", kEps2) + "\npermeability = " + fmt::format("{:g}", kK2) + "\n");
   ASSERT_EQ(c.zones.size(), 1u);
@@ -131,10 +131,8 @@ void check_porosity_and_permeability_step(const std::string& solver_name, double
   EXPECT_EQ(d.leaked_particles, 0u);
 }
 
-TEST(ZonedPreform, DarcyStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("darcy", 0.15, {}); }
-TEST(ZonedPreform, WcsphStripAcrossAPorosityAndPermeabilityStep) {
-  check_porosity_and_permeability_step("wcsph", 0.04, {});
-}
+TEST(ZonedPreform, DarcyStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("darcy", 0.15); }
+TEST(ZonedPreform, WcsphStripAcrossAPorosityAndPermeabilityStep) { check_porosity_and_permeability_step("wcsph", 0.04); }
 
 // Capillary pressure per zone ("auto", eqs. 3-4 from each region's own K and eps): a non-wetting melt
 // (gamma 1 N/m, theta 140 degrees, as in metal infiltration) through the same step, against the same
