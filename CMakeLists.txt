@@ -48,7 +48,7 @@ find_package(ZLIB REQUIRED)  # CRC-32 of the checkpoints
 
 # The library: one directory per stage of the data flow (case -> geometry -> particles -> solver -> output).
 file(GLOB LCMSPH_SOURCES CONFIGURE_DEPENDS
-  src/case/*.cpp src/geometry/*.cpp src/sph/*.cpp src/physics/*.cpp
+  src/common/*.cpp src/case/*.cpp src/geometry/*.cpp src/sph/*.cpp src/physics/*.cpp
   src/boundary/*.cpp src/solvers/*.cpp src/output/*.cpp src/checkpoint/*.cpp)
 add_library(lcmsph_core STATIC ${LCMSPH_SOURCES})
 target_include_directories(lcmsph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -3,7 +3,7 @@
 //   case1_darcy_fill:   the whole fill to the case's 99 % with the Darcy solver (wall time = the
 //                       benchmark's real time; counter steps);
 //   case1_window/darcy, case1_window/wcsph: both solvers over the same first 0.1 s of simulated time
-//                       (the WCSPH fill takes 30 min here, see README): counter sim_s_per_wall_s, whose
+//                       (the WCSPH fill takes 30 min here, see docs/performance.md): counter sim_s_per_wall_s, whose
 //                       ratio is the speed-up on equal work.
 //   panel_darcy_10s:    the 1 m x 0.5 m panel (2 mm, 125,000 particles when full, AMG) for its first
 //                       10 s of simulated time (the whole fill: `lcmsph run examples/darcy/panel_1m_2bar.toml`).
@@ -15,6 +15,7 @@
 
 #include "case/case_loader.hpp"
 #include "solvers/fill_solver.hpp"
+#include "solvers/solver_registry.hpp"
 
 namespace {
 

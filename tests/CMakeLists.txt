@@ -35,3 +35,12 @@ lcmsph_warnings(lcmsph_validation_tests)
 target_compile_definitions(lcmsph_validation_tests PRIVATE
   LCMSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 gtest_discover_tests(lcmsph_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 1800)
+
+# The structure and the docs: no include runs against the layering of src/; every relative link in
+# README.md and docs/ resolves, and no tracked file cites a document outside the repository.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Structure.Layering
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_layering.py ${CMAKE_SOURCE_DIR})
+add_test(NAME Docs.LinksAndCitations
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(Structure.Layering Docs.LinksAndCitations PROPERTIES LABELS structure)

@@ -5,37 +5,12 @@
 
 #include "app/commands.hpp"
 #include "app/load_validated_case.hpp"
-#include "geometry/seeding.hpp"
 #include "physics/capillary_csf.hpp"
-#include "solvers/wcsph_solver.hpp"
+#include "solvers/solver_registry.hpp"
 
 namespace lcmsph::app {
 
 namespace {
-
-struct Seeded {
-  DerivedParameters derived;
-  std::size_t walls = 0, buffer = 0;
-};
-
-// The weakly compressible solver seeds its own walls and gate buffers: count what it will run with.
-Seeded seed_wcsph(const Case& c) {
-  const WcsphSolver solver(c);  // runs nothing
-  Seeded s{solver.derived()};
-  for (ParticleKind k : solver.particles().kind) (k == ParticleKind::wall ? s.walls : s.buffer) += 1;
-  return s;
-}
-
-// For the Darcy solver, the same seeding functions count the walls and the gate buffers (rings for a
-// hole gate).
-Seeded seed_darcy(const Case& c) {
-  const Mold mold(c.mold, c.gates, c.vents);
-  Seeded s{derive_parameters(c, mold)};
-  const Lattice lattice = make_lattice(mold, c.sph.spacing);
-  s.walls = seed_wall_particles(mold, lattice, s.derived.wall_layers).size();
-  for (const Opening& g : mold.gates()) s.buffer += seed_gate_buffer(g, lattice, s.derived.inlet_layers).size();
-  return s;
-}
 
 void print_gates(const Case& c) {
   for (const GateSpec& g : c.gates) {
@@ -80,18 +55,17 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   const std::optional<Case> c = load_validated_case(case_file, overrides);
   if (!c) return 2;
   bool refused = false;
-  const RunCost cost = costly_case_check(*c, case_file, "", force, refused);  // before seeding anything
+  const RunCost cost = costly_case_check(*c, case_file, overrides, "", force, refused);  // before seeding anything
   if (refused) return 2;
-  const bool darcy = c->simulation.solver == "darcy";
-  const Seeded seeded = darcy ? seed_darcy(*c) : seed_wcsph(*c);
+  const SolverEntry& solver = solver_entry(c->simulation.solver);
+  const SeededParticles seeded = solver.seed_for_check(*c);
   const DerivedParameters& d = seeded.derived;
   const ModelParameters& m = d.model;
-  const std::size_t walls = seeded.walls, inlet = seeded.buffer;
+  const std::size_t walls = seeded.walls, inlet = seeded.gate_buffer;
   const double resin_full = d.cavity_area / (m.spacing * m.spacing);
 
   fmt::print("case {}: valid\n", case_file);
-  fmt::print("  solver             {}\n", darcy ? "darcy (Darcy projection: one pressure solve per step)"
-                                              : "wcsph (weakly compressible SPH)");
+  fmt::print("  solver             {}\n", solver.description);
   print_gates(*c);
   print_preform(*c);
   fmt::print("  particles          {} wall, {} gate buffer, about {:.0f} resin when full ({} in all)\n", walls, inlet,
@@ -101,18 +75,7 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("  kernel moment      {:.4f} on the lattice (pressure gradient scaled by {:.4f})\n", d.gradient_moment,
              m.gradient_correction);
   fmt::print("  wall layers        {}; gate buffer layers {}\n", d.wall_layers, d.inlet_layers);
-  if (darcy) {
-    // No sound speed: the Darcy solver is incompressible; its step follows the front's speed.
-    fmt::print("  time step dt       about {:.4g} s (darcy.courant h / U{}); the solver follows the front's "
-               "speed (and half the largest)\n", d.darcy_time_step, c->darcy.max_time_step ? ", at most darcy.max_time_step" : "");
-    fmt::print("  steps to end time  about {:.3g} (end time {:.4g} s; the run stops when the mold is full)\n",
-               c->simulation.end_time / d.darcy_time_step, c->simulation.end_time);
-  } else {
-    fmt::print("  sound speed c_s    {:.4g} m/s ({})\n", m.sound_speed, d.sound_speed_source);
-    fmt::print("  time step dt       {:.4g} s (limited by {}); Darcy relaxation time {:.3g} s\n", d.time_step,
-               d.time_step_limit, d.darcy_relaxation_time);
-    fmt::print("  steps to end time  {} (end time {:.4g} s)\n", d.steps_to_end, c->simulation.end_time);
-  }
+  solver.print_stepping(*c, d);
   if (d.has_pressure_gates) {
     fmt::print("  cavity area        {:.6g} m^2; fill rate {:.6g} m^2/s (U w per velocity gate, "
                "2 K (P - p_c) A / (eps mu L^2) per pressure gate)\n", d.cavity_area, d.fill_rate);
@@ -146,13 +109,7 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("  capillary p_c      {:.4g} Pa{}\n", m.capillary_pressure,
              c->capillary.mode == CapillaryMode::off ? " (capillary.pressure = \"off\")"
              : c->capillary.mode == CapillaryMode::automatic ? " (eqs. 3-4)" : " (imposed)");
-  if (!darcy && m.capillary_pressure != 0.0) {  // capillary.method is the weakly compressible solver's
-    if (c->capillary.method == CapillaryMethod::background)
-      fmt::print("  capillary method   background: solver pressure measured from p_c, no CSF force needed\n");
-    else
-      fmt::print("  capillary method   csf: CSF force 2 p_c n at the front, resin in tension by {:.4g} Pa\n",
-                 m.capillary_pressure);
-  }
+  if (solver.print_capillary != nullptr) solver.print_capillary(*c, d);
   return 0;
 }
 

@@ -7,17 +7,15 @@
 #include "solvers/run_cost.hpp"
 
 namespace lcmsph::app {
-// The case file through both gates of validation: the TOML loader (keys, types, values) and the
-// geometry check (outline, holes, gates and vents on the boundary, resolution). On bad input prints
-// one line "error: ..." on stderr and returns nothing.
+// The case file through both gates of validation: the TOML loader (keys, types, values) and the checks
+// of the loaded case (solvers/case_checks: what the solver accepts, the geometry, the zones, the
+// sensors). On bad input prints one line "error: ..." on stderr and returns nothing.
 std::optional<Case> load_validated_case(const std::string& path, const std::vector<std::string>& overrides);
-
-// Line of a case key's value in the file ("mold.outline", "gate.NAME", "sph.spacing", ...); 0 when
-// it cannot be found (set by --set, or a default).
-unsigned case_key_line(const std::string& path, const std::string& key);
 
 // The run's estimated cost, with one line "error: FILE:LINE: key 'K': ..." on stderr per reason to
 // refuse it (memory, wall time, end time, output volume against the free space where `out_dir` will
-// be, when given); `refused` is set unless `force`, which turns the errors into warnings.
-RunCost costly_case_check(const Case& c, const std::string& path, const std::string& out_dir, bool force, bool& refused);
+// be, when given); `refused` is set unless `force`, which turns the errors into warnings. `path` and
+// `overrides` as the case was loaded, for the keys' lines.
+RunCost costly_case_check(const Case& c, const std::string& path, const std::vector<std::string>& overrides,
+                          const std::string& out_dir, bool force, bool& refused);
 }  // namespace lcmsph::app

@@ -15,8 +15,8 @@
 #include <system_error>
 
 #include "checkpoint/checkpoint_file.hpp"
-#include "output/atomic_file.hpp"
-#include "output/output_error.hpp"
+#include "common/atomic_file.hpp"
+#include "common/output_error.hpp"
 
 namespace lcmsph::app {
 
@@ -56,8 +56,9 @@ DirectoryLock::~DirectoryLock() {
 
 bool is_run_output(const fs::path& name) {
   const std::string n = name.string();
-  for (const char* ours : {"case.toml", "summary.json", "timeseries.csv", "timeseries.csv.partial", "fill_time.csv",
-                           "particles.pvd", "particles", "checkpoints", "figures"})
+  for (const char* ours : {"case.toml", "geometry.json", "summary.json", "timeseries.csv", "timeseries.csv.partial",
+                           "sensors.csv", "sensors.csv.partial", "fill_time.csv", "dry_spots.csv", "particles.pvd",
+                           "particles", "checkpoints", "figures"})
     if (n == ours) return true;
   return n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0;  // left by a killed atomic write
 }

@@ -9,8 +9,8 @@
 #include "app/load_validated_case.hpp"
 #include "app/output_directory.hpp"
 #include "checkpoint/checkpoint_file.hpp"
-#include "checkpoint/state_stream.hpp"
-#include "output/output_error.hpp"
+#include "common/state_stream.hpp"
+#include "common/output_error.hpp"
 #include "solvers/run_simulation.hpp"
 
 namespace lcmsph::app {
@@ -106,7 +106,7 @@ int run_command(const RunArguments& args) {
       out = args.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(args.case_file).stem()
                                  : std::filesystem::path(args.out_dir);
       bool refused = false;
-      costly_case_check(*c, args.case_file, out.string(), args.force, refused);
+      costly_case_check(*c, args.case_file, args.overrides, out.string(), args.force, refused);
       if (refused) return 2;
       if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
         return refuse(fmt::format("--out {}: exists and is not a directory", out.string()));

@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "boundary/air_lattice.hpp"
-#include "boundary/trapped_air.hpp"
+#include "sph/air_lattice.hpp"
+#include "physics/trapped_air.hpp"
 #include "geometry/mold.hpp"
 #include "physics/permeability_tensor.hpp"
 #include "sph/neighbour_search.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Constant-velocity gates through an inflow buffer (numerics.md, "Inflow that worked"): `layers` rows of
+// Constant-velocity gates through an inflow buffer (docs/numerics.md, "Inflow that worked"): `layers` rows of
 // buffer particles behind the gate line move into the mold at the infusion velocity U along the gate's
 // inward normal. A buffer particle that crosses the gate line becomes resin and a new one is placed at
 // the back of the buffer. Buffer pressures are extrapolated from the resin with the Darcy gradient.
@@ -7,7 +7,7 @@
 // A buffer particle always occupies its lattice cell (volume = row spacing x dx): its mass follows its
 // density, so the resin it becomes carries exactly the volume flux U w through the gate whatever the
 // local compression. The gate condition is a velocity (the paper's), and a fixed-mass inflow would
-// instead impose a mass flux, making the front lag U t by half the inlet density variation (model.md).
+// instead impose a mass flux, making the front lag U t by half the inlet density variation (docs/model.md).
 #include <cstdint>
 #include <vector>
 

@@ -7,7 +7,7 @@
 // Adami et al. (2012) where only the body force enters; along the wall the continuation keeps the
 // pressure gradient of the resin, which a plain Shepard average would flatten next to the front. The
 // gate buffer takes all of v, so that the first resin layer feels the Darcy gradient it needs
-// (numerics.md, "Inflow that worked"). Weights are W clipped at zero.
+// (docs/numerics.md, "Inflow that worked"). Weights are W clipped at zero.
 #include "physics/flow_fields.hpp"
 #include "physics/model_parameters.hpp"
 #include "sph/pair_kernels.hpp"

@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/vec2.hpp"
+#include "case/solver_kind.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph {
 
@@ -22,7 +23,7 @@ struct Polygon {
 };
 
 struct SimulationSettings {
-  std::string solver = "wcsph";
+  SolverKind solver = SolverKind::wcsph;
   int dimension = 2;               // only 2 for now; the key exists so 3D cases can be added
   double end_time = 0.0;           // s
   double output_interval = 0.0;    // s
@@ -57,7 +58,7 @@ struct ZoneSpec {
   PreformProperties preform;       // the keys the zone leaves out are the [preform]'s
 };
 
-// How the capillary jump at the front enters the weakly compressible solver (model.md, "Weakly
+// How the capillary jump at the front enters the weakly compressible solver (docs/model.md, "The weakly
 // compressible closure"): `background` measures the solver's pressure from p_c, so the front is at zero
 // solver pressure, the resin is never put in tension by p_c and c_s need not cover |p_c|; `csf` is the
 // paper's literal form (pressure from 0, CSF force 2 p_c n at the front, c_s covering |p_c|).

@@ -14,21 +14,12 @@
 #include "case/utf8.hpp"
 #include "case/table_reader.hpp"
 #include "case/toml_writer.hpp"
-#include "physics/capillary_csf.hpp"
 
 namespace lcmsph {
 namespace {
 
 using case_detail::TableReader;
 using case_detail::TomlValue;
-
-std::string read_file(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw CaseError(case_detail::one_line(fmt::format("{}: cannot open case file", path)));
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 // toml11 explains a syntax error over several lines ("[error] toml::parse_array: missing array
 // separator ...", then a source excerpt); the first line, without its prefixes, says what is wrong.
@@ -41,23 +32,6 @@ std::string first_message_line(const std::string& message) {
     if (function_end != std::string::npos) line.erase(0, function_end + 2);
   }
   return line.empty() ? "invalid TOML" : line;
-}
-
-TomlValue parse_toml(const std::string& text, const std::string& name) {
-  if (const auto bad = case_detail::first_invalid_utf8(text)) {
-    const std::string_view before(text.data(), *bad);
-    const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
-    const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
-    throw CaseError(fmt::format("{}:{}: not UTF-8: byte 0x{:02X} at column {} (a TOML file must be UTF-8)", name,
-                                line, static_cast<unsigned>(static_cast<unsigned char>(text[*bad])), *bad - line_start + 1));
-  }
-  std::istringstream stream(text);
-  try {
-    return toml::parse<toml::preserve_comments>(stream, name);
-  } catch (const toml::exception& error) {
-    throw CaseError(case_detail::one_line(fmt::format(
-        "{}:{}: TOML syntax error: {}", name, error.location().line(), first_message_line(error.what()))));
-  }
 }
 
 // The top level holds only the documented tables; a stray key is most often a setting written
@@ -94,9 +68,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.air = case_detail::read_air(root.table("air"));
   case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));
   result.mold = std::move(mold.geometry);
-  const case_detail::GateContext gate_context{std::move(mold.named_holes), result.simulation.solver,
-                                              case_capillary_pressure(result)};
-  auto openings = case_detail::read_openings(root, gate_context);
+  auto openings = case_detail::read_openings(root, mold.named_holes);
   result.gates = std::move(openings.gates);
   result.vents = std::move(openings.vents);
   result.sensors = case_detail::read_sensors(root);
@@ -107,17 +79,46 @@ Case read_case(const TomlValue& tree, const std::string& name) {
 
 }  // namespace
 
+namespace case_detail {
+
+TomlValue parse_case_toml(const std::string& text, const std::string& name) {
+  if (const auto bad = case_detail::first_invalid_utf8(text)) {
+    const std::string_view before(text.data(), *bad);
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
+    throw CaseError(fmt::format("{}:{}: not UTF-8: byte 0x{:02X} at column {} (a TOML file must be UTF-8)", name,
+                                line, static_cast<unsigned>(static_cast<unsigned char>(text[*bad])), *bad - line_start + 1));
+  }
+  std::istringstream stream(text);
+  try {
+    return toml::parse<toml::preserve_comments>(stream, name);
+  } catch (const toml::exception& error) {
+    throw CaseError(case_detail::one_line(fmt::format(
+        "{}:{}: TOML syntax error: {}", name, error.location().line(), first_message_line(error.what()))));
+  }
+}
+
+}  // namespace case_detail
+
 Case load_case_from_string(const std::string& text, const std::string& name,
                            const std::vector<std::string>& overrides) {
-  TomlValue tree = parse_toml(text, name);
+  TomlValue tree = case_detail::parse_case_toml(text, name);
   case_detail::apply_overrides(tree, overrides);
   Case result = read_case(tree, name);
   result.toml_text = case_detail::write_toml(tree);
   return result;
 }
 
+std::string read_case_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw CaseError(case_detail::one_line(fmt::format("{}: cannot open case file", path)));
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
 Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
-  return load_case_from_string(read_file(path), path, overrides);
+  return load_case_from_string(read_case_file(path), path, overrides);
 }
 
 }  // namespace lcmsph

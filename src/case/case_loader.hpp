@@ -24,6 +24,9 @@ struct CaseError : std::runtime_error {
 // everything and returns the case. Throws CaseError.
 Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// The text of the case file at `path`; throws CaseError when it cannot be read.
+std::string read_case_file(const std::string& path);
+
 // The same for TOML text already in memory; `name` stands for the file name in messages and
 // becomes Case::source_path.
 Case load_case_from_string(const std::string& text, const std::string& name,

@@ -37,19 +37,14 @@ struct MoldSection {
 };
 MoldSection read_mold(const TableReader& mold);
 
-// What reading the gates needs from the rest of the case.
-struct GateContext {
-  std::vector<NamedHole> holes;  // for hole = "NAME"
-  std::string solver;            // simulation.solver: "wcsph" allows constant-velocity outline gates only
-  double front_pressure = 0.0;   // p_c, Pa: a pressure gate must push harder than the front pulls back
-};
-
 struct Openings {
   std::vector<GateSpec> gates;
   std::vector<VentSpec> vents;
 };
 // Reads [[gate]] and [[vent]] from the top level together: their names must be unique across both.
-Openings read_openings(const TableReader& root, const GateContext& context);
+// `holes`: the named [[mold.hole]]s, for a gate's hole = "NAME". What the solver accepts and whether a
+// pressure gate beats the front's p_c are checked after loading (solvers/case_checks).
+Openings read_openings(const TableReader& root, const std::vector<NamedHole>& holes);
 
 // The [[sensor]] entries, in file order (names unique among sensors).
 std::vector<SensorSpec> read_sensors(const TableReader& root);

@@ -111,7 +111,7 @@ int read_gate_hole(const TableReader& gate, const std::vector<NamedHole>& holes)
 }
 
 // Where the resin comes in: a segment of the outline, or the whole boundary of a circle hole.
-void read_gate_place(const TableReader& gate, const GateContext& context, GateSpec& spec) {
+void read_gate_place(const TableReader& gate, const std::vector<NamedHole>& holes, GateSpec& spec) {
   const bool on_outline = gate.find("from") || gate.find("to");
   const bool round_hole = gate.find("hole") != nullptr;
   if (on_outline && round_hole) {
@@ -126,11 +126,7 @@ void read_gate_place(const TableReader& gate, const GateContext& context, GateSp
     spec.to = gate.point("to");
     return;
   }
-  spec.hole = read_gate_hole(gate, context.holes);
-  if (context.solver == "wcsph") {
-    gate.fail("hole", "gates round a hole need simulation.solver = \"darcy\" (the weakly compressible solver "
-                      "has constant-velocity gates on the outline only)");
-  }
+  spec.hole = read_gate_hole(gate, holes);
 }
 
 // How the resin is driven in: exactly one of a constant velocity or a constant pressure.
@@ -168,7 +164,7 @@ void read_gate_schedule(const TableReader& gate, GateSpec& spec) {
     gate.fail("close_at", fmt::format("must be > open_at ({:g} s), got {:g}", *spec.open_at, *spec.close_at));
 }
 
-void read_gate_drive(const TableReader& gate, const GateContext& context, GateSpec& spec) {
+void read_gate_drive(const TableReader& gate, GateSpec& spec) {
   const bool has_velocity = gate.find("velocity") != nullptr;
   const bool has_pressure = gate.find("pressure") != nullptr;
   if (has_velocity && has_pressure) {
@@ -186,25 +182,15 @@ void read_gate_drive(const TableReader& gate, const GateContext& context, GateSp
   }
   spec.drive = GateDrive::pressure;
   spec.pressure = read_drive_value(gate, "pressure", spec.ramp);
-  if (context.solver == "wcsph") {
-    gate.fail("pressure", "pressure-driven gates need simulation.solver = \"darcy\" (the weakly compressible "
-                          "solver has constant-velocity gates on the outline only)");
-  }
-  // The front sits at p_c: with p_c >= P (a non-wetting resin) nothing would ever come in.
-  if (spec.pressure <= context.front_pressure) {
-    gate.fail("pressure", fmt::format("must be > the capillary pressure at the front, p_c = {:.6g} Pa, got {}: "
-                                      "the resin would not come in",
-                                      context.front_pressure, spec.pressure));
-  }
 }
 
-GateSpec read_gate(const TableReader& entry, const GateContext& context, std::set<std::string>& names_taken) {
+GateSpec read_gate(const TableReader& entry, const std::vector<NamedHole>& holes, std::set<std::string>& names_taken) {
   const TableReader gate = labelled_by_name(entry, "gate");
   gate.reject_unknown_keys(schema_keys("gate"));
   GateSpec spec;
   spec.name = read_unique_name(gate, names_taken);
-  read_gate_place(gate, context, spec);
-  read_gate_drive(gate, context, spec);
+  read_gate_place(gate, holes, spec);
+  read_gate_drive(gate, spec);
   read_gate_schedule(gate, spec);
   return spec;
 }
@@ -229,11 +215,11 @@ MoldSection read_mold(const TableReader& mold) {
   return section;
 }
 
-Openings read_openings(const TableReader& root, const GateContext& context) {
+Openings read_openings(const TableReader& root, const std::vector<NamedHole>& holes) {
   std::set<std::string> names_taken;
   Openings openings;
   for (const TableReader& entry : root.array_of_tables("gate")) {
-    openings.gates.push_back(read_gate(entry, context, names_taken));
+    openings.gates.push_back(read_gate(entry, holes, names_taken));
   }
   if (openings.gates.empty()) root.fail("gate", "at least one [[gate]] is required");
   for (const TableReader& entry : root.array_of_tables("vent")) {

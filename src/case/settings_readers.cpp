@@ -12,8 +12,9 @@ namespace lcmsph::case_detail {
 SimulationSettings read_simulation(const TableReader& simulation) {
   simulation.reject_unknown_keys(schema_keys("simulation"));
   SimulationSettings settings;
-  settings.solver =
-      simulation.choice_or<std::string>("solver", {{"wcsph", "wcsph"}, {"darcy", "darcy"}}, settings.solver);
+  std::vector<Choice<SolverKind>> solvers;
+  for (const SolverName& s : kSolverNames) solvers.push_back({s.name, s.kind});
+  settings.solver = simulation.choice_or("solver", solvers, settings.solver);
   settings.dimension = simulation.integer_or("dimension", settings.dimension, 1);
   if (settings.dimension != 2) {
     simulation.fail("dimension", fmt::format("only 2 is supported for now, got {}", settings.dimension));

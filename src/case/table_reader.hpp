@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "case/toml_tree.hpp"
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph::case_detail {
 

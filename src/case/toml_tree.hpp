@@ -21,4 +21,8 @@ inline bool is_override_source(std::string_view source_name) {
   return source_name.starts_with("--set ");
 }
 
+// The TOML text of a case file, parsed (case_loader.cpp). Throws CaseError, one line, for text that is
+// not UTF-8 or not TOML.
+TomlValue parse_case_toml(const std::string& text, const std::string& name);
+
 }  // namespace lcmsph::case_detail

@@ -10,8 +10,8 @@
 #include <iterator>
 #include <system_error>
 
-#include "output/atomic_file.hpp"
-#include "output/output_error.hpp"
+#include "common/atomic_file.hpp"
+#include "common/output_error.hpp"
 
 namespace lcmsph {
 

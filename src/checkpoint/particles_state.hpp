@@ -1,8 +1,8 @@
 #pragma once
 // Particles to and from a checkpoint (every array, in storage order: the order is part of the state,
 // since sums over neighbours run in it).
-#include "checkpoint/state_stream.hpp"
-#include "solvers/phase_timer.hpp"
+#include "common/state_stream.hpp"
+#include "common/phase_timer.hpp"
 #include "sph/particles.hpp"
 
 namespace lcmsph {

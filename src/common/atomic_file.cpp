@@ -1,4 +1,4 @@
-#include "output/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <system_error>
 
-#include "output/output_error.hpp"
+#include "common/output_error.hpp"
 
 namespace lcmsph {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "case/case.hpp"
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "geometry/mold.hpp"
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph {
 

@@ -1,4 +1,4 @@
-#include "boundary/wall_normals.hpp"
+#include "geometry/wall_normals.hpp"
 
 #include <limits>
 

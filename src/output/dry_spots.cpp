@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "output/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace lcmsph {
 

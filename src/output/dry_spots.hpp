@@ -14,10 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "boundary/trapped_air.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "physics/trapped_air.hpp"
+#include "common/state_stream.hpp"
 #include "geometry/mold.hpp"
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph {
 

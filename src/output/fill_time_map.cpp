@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "output/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace lcmsph {
 

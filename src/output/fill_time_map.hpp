@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
 #include "sph/cloud_in_cell.hpp"

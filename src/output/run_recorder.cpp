@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "output/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace lcmsph {
 
@@ -53,12 +53,12 @@ TimeseriesWriter open_series(const Case& c, const std::filesystem::path& dir, St
 
 }  // namespace
 
-RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver, StateReader* resume)
+RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const RunView& run, StateReader* resume)
     : case_(c), dir_(dir), series_(open_series(c, dir, resume)),
-      fill_map_(solver.mold(), make_lattice(solver.mold(), solver.derived().model.spacing)),
-      sensors_(c.sensors, dir, solver.derived().model.spacing, resume != nullptr),
-      dry_spots_(solver.mold(), fill_map_.nodes(), solver.derived().model.spacing,
-                 3.14159265358979323846 * solver.derived().support * solver.derived().support) {
+      fill_map_(run.mold(), make_lattice(run.mold(), run.model().spacing)),
+      sensors_(c.sensors, dir, run.model().spacing, resume != nullptr),
+      dry_spots_(run.mold(), fill_map_.nodes(), run.model().spacing,
+                 3.14159265358979323846 * run.kernel_support() * run.kernel_support()) {
   if (c.output.snapshots) {
     create_output_directory(dir / "particles");
     pvd_.emplace(dir / "particles.pvd");
@@ -67,12 +67,12 @@ RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const 
   if (resume != nullptr) load_state(*resume);
 }
 
-void RunRecorder::sample(const FillSolver& solver) {
-  const FlowDiagnostics d = solver.diagnostics();
+void RunRecorder::sample(const RunView& run) {
+  const FlowDiagnostics d = run.diagnostics();
   const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
   fraction_integral_ = integrated_time_ = 0.0;
-  series_.append(timeseries_row(d, mean, solver.steps()));
-  sensors_.sample(solver);
+  series_.append(timeseries_row(d, mean, run.steps()));
+  sensors_.sample(run);
   if (d.leaked_particles > leaked_reported_) {
     fmt::print(stderr, "warning: t = {:.4g} s: {} resin particle(s) found outside the cavity away from any "
                "opening and removed (the last at x = {:.5g} m, y = {:.5g} m); the walls did not hold there\n",
@@ -92,8 +92,8 @@ void RunRecorder::snapshot(const Particles& particles, double time, double press
   pvd_->add(time, relative);
 }
 
-void RunRecorder::snapshot(const FillSolver& solver) {
-  snapshot(solver.particles(), solver.time(), solver.output_pressure_datum(), fmt::format("snapshot_{:05d}", snapshots_++));
+void RunRecorder::snapshot(const RunView& run) {
+  snapshot(run.particles(), run.time(), run.output_pressure_datum(), fmt::format("snapshot_{:05d}", snapshots_++));
 }
 
 void RunRecorder::finish() {
@@ -103,12 +103,12 @@ void RunRecorder::finish() {
   sensors_.finish();
 }
 
-RunSummary RunRecorder::summary(const FillSolver& solver) const {
+RunSummary RunRecorder::summary(const RunView& run) const {
   RunSummary s;
-  s.steps = solver.steps();
+  s.steps = run.steps();
   s.particles_max = particles_max_;
-  s.dt_s = solver.time_step();
-  s.sound_speed_m_s = solver.derived().model.sound_speed;
+  s.dt_s = run.time_step();
+  s.sound_speed_m_s = run.model().sound_speed;
   s.max_density_variation = max_density_variation_;
   for (std::size_t g = 0; g < case_.gates.size(); ++g) s.gates.push_back({case_.gates[g].name, max_gate_pressure_[g]});
   return s;

@@ -8,14 +8,14 @@
 #include <vector>
 
 #include "case/case.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 #include "output/dry_spots.hpp"
 #include "output/fill_time_map.hpp"
 #include "output/sensor_recorder.hpp"
 #include "output/summary_writer.hpp"
 #include "output/timeseries_writer.hpp"
 #include "output/vtp_writer.hpp"
-#include "solvers/fill_solver.hpp"
+#include "output/run_view.hpp"
 
 namespace lcmsph {
 
@@ -23,25 +23,25 @@ class RunRecorder {
  public:
   // A new run (creates the files), or, with `resume`, one continued from a checkpoint's recorder
   // state (reads it from `resume`; the time series is cut back to the checkpoint's rows).
-  RunRecorder(const Case& c, const std::filesystem::path& dir, const FillSolver& solver, StateReader* resume = nullptr);
+  RunRecorder(const Case& c, const std::filesystem::path& dir, const RunView& run, StateReader* resume = nullptr);
 
   // Called after every step: accumulates the time integral of the filled fraction for the next row.
   void integrate(double fraction, double dt) {
     fraction_integral_ += fraction * dt;
     integrated_time_ += dt;
   }
-  void sample(const FillSolver& solver);
-  void track_fill(const FillSolver& solver) {
-    fill_map_.update(solver.particles(), solver.time());
-    dry_spots_.update(fill_map_.fill_times(), solver.time(), solver.trapped_air());
+  void sample(const RunView& run);
+  void track_fill(const RunView& run) {
+    fill_map_.update(run.particles(), run.time());
+    dry_spots_.update(fill_map_.fill_times(), run.time(), run.trapped_air());
   }
-  void track_sensors(const FillSolver& solver) { sensors_.track(solver); }  // every step
-  void snapshot(const FillSolver& solver);
+  void track_sensors(const RunView& run) { sensors_.track(run); }  // every step
+  void snapshot(const RunView& run);
   void snapshot(const Particles& particles, double time, double pressure_datum, const std::string& name);
 
   // When the run has ended: fill_time.csv, and timeseries.csv under its final name.
   void finish();
-  RunSummary summary(const FillSolver& solver) const;
+  RunSummary summary(const RunView& run) const;
   const SensorRecorder& sensors() const { return sensors_; }
   const DrySpotTracker& dry_spots() const { return dry_spots_; }
 

@@ -25,8 +25,8 @@ SensorRecorder::SensorRecorder(const std::vector<SensorSpec>& sensors, const std
   if (!sensors_.empty() && !resuming) csv_.emplace(csv_path_, sensor_columns(sensors_));
 }
 
-void SensorRecorder::track(const FillSolver& solver) {
-  const Particles& P = solver.particles();
+void SensorRecorder::track(const RunView& run) {
+  const Particles& P = run.particles();
   const double reach2 = 0.5 * spacing_ * spacing_;  // (dx / sqrt 2)^2
   for (std::size_t s = 0; s < sensors_.size(); ++s) {
     if (!std::isnan(first_wet_[s])) continue;
@@ -35,15 +35,15 @@ void SensorRecorder::track(const FillSolver& solver) {
       if (P.kind[i] != ParticleKind::resin) continue;
       const double dx = P.x[i] - at.x, dy = P.y[i] - at.y;
       if (dx * dx + dy * dy <= reach2) {
-        first_wet_[s] = solver.time();
+        first_wet_[s] = run.time();
         break;
       }
     }
   }
 }
 
-double SensorRecorder::pressure_at(const FillSolver& solver, Vec2 at) const {
-  const Particles& P = solver.particles();
+double SensorRecorder::pressure_at(const RunView& run, Vec2 at) const {
+  const Particles& P = run.particles();
   const double reach = 1.5 * spacing_;
   double sum = 0.0, weight = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -56,14 +56,14 @@ double SensorRecorder::pressure_at(const FillSolver& solver, Vec2 at) const {
     sum += w * P.p[i];
     weight += w;
   }
-  return weight > 0.0 ? sum / weight + solver.output_pressure_datum() : kNaN;
+  return weight > 0.0 ? sum / weight + run.output_pressure_datum() : kNaN;
 }
 
-void SensorRecorder::sample(const FillSolver& solver) {
+void SensorRecorder::sample(const RunView& run) {
   if (!csv_) return;
-  std::vector<double> row = {solver.time()};
+  std::vector<double> row = {run.time()};
   for (std::size_t s = 0; s < sensors_.size(); ++s) {
-    last_pressure_[s] = std::isnan(first_wet_[s]) ? kNaN : pressure_at(solver, sensors_[s].at);
+    last_pressure_[s] = std::isnan(first_wet_[s]) ? kNaN : pressure_at(run, sensors_[s].at);
     row.push_back(last_pressure_[s]);
   }
   for (std::size_t s = 0; s < sensors_.size(); ++s) row.push_back(std::isnan(first_wet_[s]) ? 0.0 : 1.0);

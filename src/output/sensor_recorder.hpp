@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "case/case.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 #include "output/timeseries_writer.hpp"
-#include "solvers/fill_solver.hpp"
+#include "output/run_view.hpp"
 
 namespace lcmsph {
 
@@ -25,8 +25,8 @@ class SensorRecorder {
   SensorRecorder(const std::vector<SensorSpec>& sensors, const std::filesystem::path& dir, double spacing, bool resuming);
 
   bool empty() const { return sensors_.empty(); }
-  void track(const FillSolver& solver);   // after every step
-  void sample(const FillSolver& solver);  // with every row of timeseries.csv
+  void track(const RunView& run);   // after every step
+  void sample(const RunView& run);  // with every row of timeseries.csv
   void finish();
   // {"NAME": {"x_m", "y_m", "first_wet_s" (null if never), "last_pressure_Pa" (null if dry)}, ...}
   nlohmann::json summary_json() const;
@@ -36,7 +36,7 @@ class SensorRecorder {
   void load_state(StateReader& in);
 
  private:
-  double pressure_at(const FillSolver& solver, Vec2 p) const;
+  double pressure_at(const RunView& run, Vec2 p) const;
 
   std::vector<SensorSpec> sensors_;
   std::filesystem::path csv_path_;

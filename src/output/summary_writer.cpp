@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "output/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace lcmsph {
 

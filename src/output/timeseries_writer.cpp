@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "output/atomic_file.hpp"
-#include "output/output_error.hpp"
+#include "common/atomic_file.hpp"
+#include "common/output_error.hpp"
 
 namespace lcmsph {
 

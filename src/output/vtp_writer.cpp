@@ -11,7 +11,7 @@
 #include <string_view>
 #include <type_traits>
 
-#include "output/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace lcmsph {
 

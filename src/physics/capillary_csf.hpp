@@ -2,7 +2,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "physics/flow_fields.hpp"
 #include "case/case.hpp"
 #include "sph/kernel.hpp"

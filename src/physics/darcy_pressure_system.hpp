@@ -19,7 +19,7 @@
 
 #include <Eigen/Sparse>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 #include "physics/permeability_tensor.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"

@@ -3,10 +3,10 @@
 //   grad f_i = L_i sum_j V_j (f_j - f_i) grad_i W_ij,  L_i = (sum_j V_j grad_i W_ij (x) (x_j - x_i))^-1,
 // exact for a linear field whatever the support holds, so also at walls, gates and the front, where the
 // neighbours are walls and ghosts; and from them the interstitial Darcy velocity of the resin,
-// v = -(k / eps) (grad p - rho g) with k = K / mu (eq. 1 in the interstitial form of model.md).
+// v = -(k / eps) (grad p - rho g) with k = K / mu (eq. 1 in the interstitial form of docs/model.md).
 #include <vector>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 #include "physics/permeability_tensor.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"

@@ -8,7 +8,7 @@
 // is a Laplacian of the density less its linear part: it vanishes for a linear density, as the
 // Darcy flow's is, also where the support is cut by the front or a wall, so it damps the noise
 // without moving the front or the pressure gradient. It acts on the intrinsic density rho* / s
-// (model.md, "Porosity that varies in space"), so a porosity step is not diffused as a compression.
+// (docs/model.md, "Porosity that varies in space"), so a porosity step is not diffused as a compression.
 #include "physics/flow_fields.hpp"
 #include "sph/pair_kernels.hpp"
 

@@ -31,7 +31,7 @@ struct FlowFields {
   std::vector<double> full_support;
   // Zoned or anisotropic preforms only (all empty for one isotropic preform, whose numbers are in
   // ModelParameters). Per particle: s = eps / eps_bulk, the solver carrying rho* = s rho, the resin mass
-  // per mixture volume over the bulk's (model.md, "Porosity that varies in space": a particle crossing
+  // per mixture volume over the bulk's (docs/model.md, "Porosity that varies in space": a particle crossing
   // from eps1 to eps2 must not read as a compression), so that its intrinsic density is rho* / s;
   // the Darcy resistance eps mu K^-1; the Forchheimer coefficient.
   std::vector<double> porosity_scale;

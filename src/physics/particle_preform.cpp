@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "boundary/wall_normals.hpp"
+#include "geometry/wall_normals.hpp"
 
 namespace lcmsph {
 

@@ -7,7 +7,7 @@
 // pressure gradient needed to push them through the preform is misjudged by several per cent (measured
 // on the 1D strip: +4.7 % inlet pressure at 0.019 m). The shift is a rearrangement along the flow's own
 // time scale (A = 2: a particle spacing of correction per few spacings of travel), not a transport.
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "physics/flow_fields.hpp"
 #include "sph/kernel.hpp"
 #include "sph/pair_kernels.hpp"

@@ -2,7 +2,7 @@
 // Symmetric 2x2 tensors of the preform: permeability K, mobility K / mu, Darcy resistance eps mu K^-1.
 #include <cmath>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph {
 

@@ -13,7 +13,7 @@ struct PreformRegion {
   Tensor2 mobility;            // K / mu, m^2/(Pa s)
   Tensor2 resistance;          // eps mu K^-1: the interstitial Darcy drag is -(resistance v) / rho
   bool isotropic = true;       // K1 == K2: mobility and resistance are multiples of the identity
-  // eps^3 F_iner / sqrt(K) of the Forchheimer term (model.md), with sqrt(K) = (K1 K2)^(1/4) when
+  // eps^3 F_iner / sqrt(K) of the Forchheimer term (docs/model.md), with sqrt(K) = (K1 K2)^(1/4) when
   // anisotropic (the term is an isotropic correction; no directional form is in the model).
   double forchheimer_coefficient = 0.0;
 };

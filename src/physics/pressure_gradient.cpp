@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 #include "sph/gradient_moment.hpp"
 
 namespace lcmsph {

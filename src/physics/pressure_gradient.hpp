@@ -3,7 +3,7 @@
 #include "sph/pair_kernels.hpp"
 
 namespace lcmsph {
-// First term of eq. (10) divided by eps (model.md), -(1/rho_i) grad p, in the paper's symmetric form
+// First term of eq. (10) divided by eps (docs/model.md), -(1/rho_i) grad p, in the paper's symmetric form
 // -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij, scaled by `correction` =
 //   1 / (lattice gradient moment). Missing neighbours beyond the front act as p = 0. Its error is of
 //   order p_i / h times the particle disorder: with the inlet at 100 times the pressure drop over one h

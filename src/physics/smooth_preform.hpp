@@ -3,7 +3,7 @@
 // Darcy resistivity mu K^-1 smoothed by the kernel, f~(x) = int f(y) W(x - y) dy / int W, continuous
 // functions of position, tabulated on a grid of half a particle spacing over the mold and
 // interpolated bilinearly.
-// - Porosity: the solver carries rho* = (eps~ / eps_bulk) rho by the continuity equation (model.md,
+// - Porosity: the solver carries rho* = (eps~ / eps_bulk) rho by the continuity equation (docs/model.md,
 //   "Porosity that varies in space"), and the continuity equation spreads a porosity step over the
 //   kernel's reach as the resin crosses it. The sharp eps would read the resin within a support of
 //   the step as compressed by up to eps1/eps2 - 1 (25 % from 0.5 to 0.4), and a kernel sum over the
@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "geometry/preform_map.hpp"
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 #include "physics/preform_regions.hpp"
 #include "sph/kernel.hpp"
 

@@ -1,4 +1,4 @@
-#include "boundary/trapped_air.hpp"
+#include "physics/trapped_air.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -17,9 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "case/case.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 #include "physics/particle_preform.hpp"
 
 namespace lcmsph {

@@ -6,8 +6,8 @@
 // over the air nodes a of the lattice (p_air = 0 where the air is vented), G^-1 the lattice gradient
 // correction: eq. (19)'s colour gradient with each node's air weighted by its pressure. It points into
 // the resin: the air pushes the front back.
-#include "boundary/air_lattice.hpp"
-#include "boundary/trapped_air.hpp"
+#include "sph/air_lattice.hpp"
+#include "physics/trapped_air.hpp"
 #include "physics/flow_fields.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"

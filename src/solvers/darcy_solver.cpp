@@ -528,7 +528,7 @@ double DarcySolver::filled_fraction() const {
 }
 
 nlohmann::json DarcySolver::summary_json() const {
-  return {{"solver", "darcy"},
+  return {{"solver", solver_name(SolverKind::darcy)},
           {"linear_solver", linear_->name()},
           {"pressure_solves", solves_},
           {"mean_linear_iterations", solves_ > 0 ? static_cast<double>(iterations_) / solves_ : 0.0},

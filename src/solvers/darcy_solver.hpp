@@ -13,15 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "boundary/darcy_gates.hpp"
-#include "boundary/trapped_air.hpp"
+#include "physics/trapped_air.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "physics/darcy_pressure_system.hpp"
 #include "physics/particle_preform.hpp"
 #include "solvers/fill_solver.hpp"
+#include "solvers/solver_registry.hpp"
 #include "solvers/linear_solver.hpp"
-#include "solvers/phase_timer.hpp"
+#include "common/phase_timer.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
@@ -126,5 +127,8 @@ class DarcySolver final : public FillSolver {
   double injected_volume_ = 0.0;
   double injected_mass_ = 0.0, initial_resin_mass_ = 0.0;  // kg per unit depth
 };
+
+// Its entry in the solver registry (darcy_solver_entry.cpp).
+const SolverEntry& darcy_solver_entry();
 
 }  // namespace lcmsph

@@ -1,7 +1,7 @@
 // The Darcy-projection solver's checkpoint state (FillSolver::save_state / load_state). Everything
 // else it holds (lists, matrix, ghosts, the air lattice) is rebuilt from the particles every step.
 #include "checkpoint/particles_state.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 #include "solvers/darcy_solver.hpp"
 
 namespace lcmsph {

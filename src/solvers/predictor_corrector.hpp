@@ -9,7 +9,7 @@
 //
 // which is v(t+dt) = v(t) + a_half dt and x(t+dt) = x(t) + v_c dt: a two-stage second-order scheme
 // (the explicit midpoint rule in v). For the linear drag v' = -v/tau one step multiplies v by
-// 1 - z + z^2/2 with z = dt/tau: stable for dt <= 2 tau, the drag limit of the time step (model.md).
+// 1 - z + z^2/2 with z = dt/tau: stable for dt <= 2 tau, the drag limit of the time step (docs/model.md).
 // WcsphSolver::step applies the same scheme to the particle arrays (density advanced like v).
 #include <cstddef>
 #include <vector>

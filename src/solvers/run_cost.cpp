@@ -9,22 +9,17 @@
 #include <cmath>
 #include <filesystem>
 
+#include "solvers/solver_registry.hpp"
+
 namespace lcmsph {
 
 namespace {
 
-// Measured on the 2-core reference machine (README, Reliability): peak resident memory per particle
-// (the Darcy panel, 125,000 particles on AMG: 509 MB; the weakly compressible solver keeps neighbour
-// lists with a skin and no matrix) and throughput in particle-steps per second on 2 threads.
-constexpr double kDarcyBytesPerParticle = 4096.0, kWcsphBytesPerParticle = 2048.0;
+// The solver's own constants (bytes per particle, throughput) are its registry entry's.
 constexpr double kBaseBytes = 20e6;  // the program, MPI and hypre, before any particle
-constexpr double kDarcyParticleStepsPerSecond = 2.5e5, kWcsphParticleStepsPerSecond = 2.0e6;
 constexpr double kSnapshotBytesPerParticle = 120.0, kRowBytes = 400.0;
 constexpr double kWeek = 7.0 * 24.0 * 3600.0;
 constexpr double kEndTimeFactor = 1000.0;  // end times beyond this many fill estimates are refused
-// The Darcy solver stops when the mold is full: a velocity-gate fill takes about twice the lower
-// bound (case 1: 4.3 s for 2.4 s).
-constexpr double kDarcyFillFactor = 2.0;
 
 double perimeter(const Polygon& p) {
   double length = 0.0;
@@ -47,7 +42,7 @@ double boundary_length(const MoldGeometry& mold) {
 RunCost estimate_run_cost(const Case& c, const DerivedParameters& d) {
   RunCost cost;
   const double dx = c.sph.spacing;
-  const bool darcy = c.simulation.solver == "darcy";
+  const SolverCost& solver = solver_entry(c.simulation.solver).cost;
   const double walls = boundary_length(c.mold) * std::max(d.wall_layers, 1) / dx;
   double gate_width = 0.0;
   for (const GateSpec& g : c.gates)
@@ -57,12 +52,13 @@ RunCost estimate_run_cost(const Case& c, const DerivedParameters& d) {
   const double fill = d.fill_time_lower_bound > 0.0 && std::isfinite(d.fill_time_lower_bound)
                           ? d.fill_time_lower_bound
                           : c.simulation.end_time;
-  cost.simulated_time = darcy ? std::min(c.simulation.end_time, kDarcyFillFactor * fill) : c.simulation.end_time;
-  const double dt = darcy ? d.darcy_time_step : d.time_step;
+  cost.simulated_time =
+      solver.fill_factor > 0.0 ? std::min(c.simulation.end_time, solver.fill_factor * fill) : c.simulation.end_time;
+  const double dt = solver.time_step(d);
   cost.steps = dt > 0.0 ? std::ceil(cost.simulated_time / dt) : HUGE_VAL;
   cost.particle_steps = cost.particles * cost.steps;
-  cost.memory_bytes = kBaseBytes + cost.particles * (darcy ? kDarcyBytesPerParticle : kWcsphBytesPerParticle);
-  cost.wall_seconds = cost.particle_steps / (darcy ? kDarcyParticleStepsPerSecond : kWcsphParticleStepsPerSecond);
+  cost.memory_bytes = kBaseBytes + cost.particles * solver.bytes_per_particle;
+  cost.wall_seconds = cost.particle_steps / solver.particle_steps_per_second;
   const double rows = c.simulation.output_interval > 0.0 ? cost.simulated_time / c.simulation.output_interval : 0.0;
   const double snapshot_interval = c.output.snapshot_interval > 0.0 ? c.output.snapshot_interval : c.simulation.output_interval;
   const double snapshots = c.output.snapshots && snapshot_interval > 0.0 ? cost.simulated_time / snapshot_interval : 0.0;
@@ -82,9 +78,10 @@ std::vector<CostRefusal> cost_refusals(const Case& c, const DerivedParameters& d
     refusals.push_back({"simulation.end_time", fmt::format("{:.3g} s is {:.3g} times the fill-time estimate ({:.3g} s)",
                                                            c.simulation.end_time, c.simulation.end_time / fill, fill)});
   if (!(cost.wall_seconds <= kWeek)) {
-    const bool darcy = c.simulation.solver == "darcy";
+    const auto fixed_step_key = solver_entry(c.simulation.solver).cost.fixed_step_key;
+    const char* fixed_step = fixed_step_key ? fixed_step_key(c) : nullptr;
     const bool long_end = fill > 0.0 && std::isfinite(fill) && c.simulation.end_time > kEndTimeFactor * fill;
-    const std::string key = !darcy && c.sph.time_step ? "sph.time_step" : long_end ? "simulation.end_time" : "sph.spacing";
+    const std::string key = fixed_step ? fixed_step : long_end ? "simulation.end_time" : "sph.spacing";
     refusals.push_back({key, fmt::format("about {:.3g} steps of {:.3g} particles ({:.3g} particle-steps) would take "
                                          "about {} on 2 cores", cost.steps, cost.particles, cost.particle_steps,
                                          human_duration(cost.wall_seconds))});

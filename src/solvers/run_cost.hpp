@@ -2,9 +2,9 @@
 // What a run will cost before it starts: particles, steps, memory, wall time and output volume,
 // estimated from the case alone (no seeding: a case of 10^9 particles must be refused before it
 // allocates them), and the refusals of `lcmsph check` and `lcmsph run` for a case beyond the machine
-// (overridden by --force). Estimates, within a factor of about three (Darcy case 1: 8 s estimated,
-// 2.8 s run): the per-particle memory and the throughput were measured on the 2-core reference
-// machine (README, Reliability).
+// (overridden by --force). Estimates, within a factor of about three: the per-particle memory and the
+// throughput of each solver (its SolverCost in solvers/solver_registry) were measured on the 2-core
+// reference machine (docs/reliability.md).
 #include <string>
 #include <vector>
 
@@ -15,7 +15,7 @@ namespace lcmsph {
 
 struct RunCost {
   double particles = 0.0;        // cavity lattice + walls + gate buffers
-  double simulated_time = 0.0;   // s: the end time, or, for the Darcy solver, at most 3 fill estimates
+  double simulated_time = 0.0;   // s: the end time, or, for a solver that stops when full, its fill_factor fill estimates
   double steps = 0.0;
   double particle_steps = 0.0;
   double memory_bytes = 0.0;     // peak

@@ -7,11 +7,13 @@
 #include <fmt/format.h>
 
 #include "checkpoint/checkpoint_file.hpp"
-#include "checkpoint/state_stream.hpp"
-#include "output/atomic_file.hpp"
+#include "common/state_stream.hpp"
+#include "common/atomic_file.hpp"
+#include "output/geometry_json.hpp"
 #include "output/progress.hpp"
 #include "output/run_recorder.hpp"
 #include "solvers/fill_solver.hpp"
+#include "solvers/solver_registry.hpp"
 
 namespace lcmsph {
 
@@ -115,15 +117,6 @@ RunSummary final_summary(const RunRecorder& recorder, const FillSolver& solver, 
   return s;
 }
 
-std::string divergence_advice(const Case& c, const FillSolver& solver, const std::string& problem) {
-  if (c.simulation.solver == "darcy")
-    return fmt::format("{}: the run went unstable; lower darcy.courant (now {:.3g}) or darcy.tolerance, or refine "
-                       "sph.spacing", problem, c.darcy.courant);
-  return fmt::format("{}: the run went unstable; raise sph.sound_speed (now {:.4g} m/s), lower sph.time_step (now "
-                     "{:.4g} s) or sph.cfl, or refine sph.spacing",
-                     problem, solver.derived().model.sound_speed, solver.time_step());
-}
-
 }  // namespace
 
 RunOutcome run_simulation(const Case& c, const RunOptions& options) {
@@ -133,6 +126,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
   };
   const std::filesystem::path& dir = options.out_dir;
   write_file_atomically(dir / "case.toml", c.toml_text);
+  write_geometry_json(dir / "geometry.json", c);
 
   const std::unique_ptr<FillSolver> solver_owner = make_fill_solver(c);
   FillSolver& solver = *solver_owner;
@@ -221,7 +215,7 @@ RunOutcome run_simulation(const Case& c, const RunOptions& options) {
       const std::string problem = solver.check_health(density_limit);
       if (!problem.empty()) {
         status = "diverged";
-        message = divergence_advice(c, solver, problem);
+        message = solver_entry(c.simulation.solver).divergence_advice(c, solver, problem);
         recorder.sample(solver);  // the state that failed, so the series and maxima show it
         break;
       }

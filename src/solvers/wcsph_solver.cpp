@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "boundary/wall_boundary.hpp"
-#include "boundary/wall_normals.hpp"
+#include "geometry/wall_normals.hpp"
 #include "geometry/seeding.hpp"
 #include "physics/body_forces.hpp"
 #include "physics/capillary_csf.hpp"
@@ -331,7 +331,7 @@ void WcsphSolver::set_gates(const std::vector<GateState>& states) {
 }
 
 nlohmann::json WcsphSolver::summary_json() const {
-  return {{"solver", "wcsph"}, {"sound_speed_source", derived_.sound_speed_source},
+  return {{"solver", solver_name(SolverKind::wcsph)}, {"sound_speed_source", derived_.sound_speed_source},
           {"time_step_limit", derived_.time_step_limit}};
 }
 

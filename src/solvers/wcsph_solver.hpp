@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "boundary/gate_inflow.hpp"
-#include "boundary/trapped_air.hpp"
+#include "physics/trapped_air.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
@@ -18,6 +18,7 @@
 #include "physics/smooth_preform.hpp"
 #include "solvers/derived_parameters.hpp"
 #include "solvers/fill_solver.hpp"
+#include "solvers/solver_registry.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/pair_kernels.hpp"
@@ -100,5 +101,8 @@ class WcsphSolver final : public FillSolver {
   double injected_mass_ = 0.0, initial_resin_mass_ = 0.0;  // kg per unit depth
   double particle_volume_ = 0.0;  // dx^2
 };
+
+// Its entry in the solver registry (wcsph_solver_entry.cpp).
+const SolverEntry& wcsph_solver_entry();
 
 }  // namespace lcmsph

@@ -1,6 +1,6 @@
 // The weakly compressible solver's checkpoint state (FillSolver::save_state / load_state).
 #include "checkpoint/particles_state.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 #include "solvers/wcsph_solver.hpp"
 
 namespace lcmsph {

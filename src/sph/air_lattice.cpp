@@ -1,4 +1,4 @@
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 
 #include "sph/cloud_in_cell.hpp"
 #include "geometry/mold.hpp"

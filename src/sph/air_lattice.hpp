@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 #include "sph/kernel.hpp"
 #include "sph/particles.hpp"
 

@@ -3,7 +3,7 @@
 // each node's cell, shared by the virtual-air lattice (CSF) and the fill-time map.
 #include <vector>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 #include "sph/particles.hpp"
 
 namespace lcmsph {

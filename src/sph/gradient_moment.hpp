@@ -4,7 +4,7 @@
 // field f, sum_j V_j (f_j - f_i) grad_i W_ij = M^T grad f on any arrangement (renormalised gradients).
 #include <cmath>
 
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph {
 

@@ -16,7 +16,7 @@ class Kernel {
   // W(r): the quartic dips below zero for 1.696 < s < 2 (minimum -0.0016 alpha at s = 1.8).
   double value(double r) const;
   // max(W, 0): for Shepard-type averages and extrapolations, which divide by a kernel sum and must
-  // not let the quartic's negative tail flip or zero a weight (numerics.md: 1e9 Pa spikes otherwise).
+  // not let the quartic's negative tail flip or zero a weight (docs/numerics.md: 1e9 Pa spikes otherwise).
   double weight(double r) const;
   // dW/dr; the gradient with respect to x_i is derivative(r) * (x_i - x_j) / r.
   double derivative(double r) const;

@@ -114,13 +114,19 @@ const std::vector<BadInput>& bad_inputs() {
       {"bad_set_gate_name", "strip_short.toml", {"gate.inlt.velocity=0.2"}, "inlt", {},
        {"--set gate.inlt.velocity=0.2", "did you mean 'inlet'"}, false},
       {"missing_file", "bad/does_not_exist.toml", {}, "", {}, {"cannot open"}},
-      // --- absurd sizes (issue 5): refused up front with the estimated cost ------------------------
-      {"absurd_particle_count", "strip_short.toml", {"sph.spacing=1e-7"}, "sph.spacing", {"spacing ="},
+      // --- absurd sizes (issue 5): refused up front with the estimated cost, at the override that set
+      // the size (as every error in a --set value is) ---------------------------------------------
+      {"absurd_particle_count", "strip_short.toml", {"sph.spacing=1e-7"}, "sph.spacing", {},
+       {"--set sph.spacing=1e-7: key 'sph.spacing'", "1.2e+10 particles", "of memory", "this machine has", "--force"},
+       false},
+      {"absurd_spacing_in_the_file", "bad/absurd_spacing.toml", {}, "sph.spacing", {"spacing ="},
        {"1.2e+10 particles", "of memory", "this machine has", "--force"}},
       {"absurd_time_step", "strip_short.toml", {"sph.time_step=1e-30"}, "sph.time_step", {},
-       {"3.2e+29 steps", "years on 2 cores", "--force"}},
-      {"absurd_end_time", "strip_short.toml", {"simulation.end_time=1e30"}, "simulation.end_time", {"end_time ="},
-       {"times the fill-time estimate", "years on 2 cores", "--force"}},
+       {"--set sph.time_step=1e-30: key 'sph.time_step'", "3.2e+29 steps", "years on 2 cores", "--force"}, false},
+      {"absurd_end_time", "strip_short.toml", {"simulation.end_time=1e30"}, "simulation.end_time", {},
+       {"--set simulation.end_time=1e30: key 'simulation.end_time'", "times the fill-time estimate",
+        "years on 2 cores", "--force"},
+       false},
   };
   return table;
 }

@@ -13,10 +13,9 @@ find_package(toml11 REQUIRED)
 find_package(fmt REQUIRED)
 
 get_filename_component(LCMSPH_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${LCMSPH_ROOT}/src/case/*.cpp ${LCMSPH_ROOT}/src/geometry/*.cpp)
-# What the case reader reaches beyond src/case and src/geometry (the capillary pressure of eq. 16).
-list(APPEND READER_SOURCES ${LCMSPH_ROOT}/src/physics/capillary_csf.cpp ${LCMSPH_ROOT}/src/boundary/air_lattice.cpp
-     ${LCMSPH_ROOT}/src/sph/kernel.cpp ${LCMSPH_ROOT}/src/sph/cloud_in_cell.cpp ${LCMSPH_ROOT}/src/sph/pair_kernels.cpp)
+# The case reader and the geometry checks stand on the lowest layers only (tests/structure/check_layering.py).
+file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${LCMSPH_ROOT}/src/common/*.cpp ${LCMSPH_ROOT}/src/case/*.cpp
+     ${LCMSPH_ROOT}/src/geometry/*.cpp)
 
 add_executable(lcmsph_fuzz_case_file fuzz_case_file.cpp ${READER_SOURCES})
 target_include_directories(lcmsph_fuzz_case_file PRIVATE ${LCMSPH_ROOT}/src)

@@ -17,7 +17,7 @@
 
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
-#include "geometry/vec2.hpp"
+#include "common/vec2.hpp"
 
 namespace lcmsph::oracle {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "physics/capillary_csf.hpp"
 #include "solvers/derived_parameters.hpp"
 #include "sph/kernel.hpp"

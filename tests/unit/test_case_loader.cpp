@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "case/case_loader.hpp"
+#include "solvers/case_checks.hpp"
 #include "case/did_you_mean.hpp"
 
 namespace lcmsph {
@@ -170,7 +171,7 @@ std::string describe(const Case& c) {
   const auto optional = [](const std::optional<double>& x) { return x ? fmt::format("{}", *x) : "none"; };
   std::string text = fmt::format(
       "simulation {} {} {} {} {} {}\nresin {} {} {} {}\npreform {} {} {}\ncapillary {} {}\n",
-      c.simulation.solver, c.simulation.dimension, c.simulation.end_time, c.simulation.output_interval,
+      solver_name(c.simulation.solver), c.simulation.dimension, c.simulation.end_time, c.simulation.output_interval,
       c.simulation.fill_threshold, point(c.simulation.gravity), c.resin.viscosity, c.resin.density,
       c.resin.surface_tension, c.resin.contact_angle_deg, c.preform.porosity, c.preform.permeability,
       c.preform.forchheimer, static_cast<int>(c.capillary.mode), c.capillary.pressure);
@@ -197,7 +198,7 @@ std::string describe(const Case& c) {
 // The message of the CaseError that loading throws, or a note that none was thrown.
 std::string load_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
-    load_case_from_string(text, "case.toml", overrides);
+    load_checked_case_from_string(text, "case.toml", overrides);  // the reader, then the checks after it
   } catch (const CaseError& error) {
     return error.what();
   }
@@ -207,7 +208,7 @@ std::string load_error(const std::string& text, const std::vector<std::string>& 
 TEST(CaseLoader, FullCaseFillsEveryField) {
   const Case c = load_case_from_string(full_case(), "channel.toml");
   EXPECT_EQ(c.source_path, "channel.toml");
-  EXPECT_EQ(c.simulation.solver, "wcsph");
+  EXPECT_EQ(c.simulation.solver, SolverKind::wcsph);
   EXPECT_EQ(c.simulation.dimension, 2);
   EXPECT_EQ(c.simulation.end_time, 1.6);
   EXPECT_EQ(c.simulation.output_interval, 0.01);
@@ -568,7 +569,7 @@ to = [0.1, 0.06]
 
 TEST(CaseLoader, DarcyCaseFillsEveryField) {
   const Case c = load_case_from_string(std::string(kDarcyCase), "darcy.toml");
-  EXPECT_EQ(c.simulation.solver, "darcy");
+  EXPECT_EQ(c.simulation.solver, SolverKind::darcy);
   EXPECT_EQ(c.darcy.courant, 0.4);
   EXPECT_EQ(c.darcy.linear_solver, LinearSolverKind::amg);
   EXPECT_EQ(c.darcy.tolerance, 1e-6);
@@ -590,7 +591,7 @@ TEST(CaseLoader, DarcyCaseFillsEveryField) {
 
 TEST(CaseLoader, DarcyTableDefaults) {
   const Case c = load_case_from_string(std::string(kMinimalCase), "minimal.toml", {"simulation.solver=darcy"});
-  EXPECT_EQ(c.simulation.solver, "darcy");
+  EXPECT_EQ(c.simulation.solver, SolverKind::darcy);
   EXPECT_EQ(c.darcy.courant, 0.25);
   EXPECT_EQ(c.darcy.linear_solver, LinearSolverKind::automatic);
   EXPECT_EQ(c.darcy.tolerance, 1e-8);

@@ -13,7 +13,7 @@
 
 #include "checkpoint/checkpoint_file.hpp"
 #include "checkpoint/particles_state.hpp"
-#include "checkpoint/state_stream.hpp"
+#include "common/state_stream.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // The finite-volume fill-factor oracle (tests/support) against the analytic Darcy solutions of
-// model.md, so that it can serve as the independent reference of issue 4.
+// docs/model.md, so that it can serve as the independent reference of issue 4.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <optional>
 #include <tuple>
 
-#include "boundary/air_lattice.hpp"
+#include "sph/air_lattice.hpp"
 #include "boundary/darcy_ghosts.hpp"
 #include "case/case_loader.hpp"
 #include "geometry/mold.hpp"

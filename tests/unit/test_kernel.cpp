@@ -1,5 +1,5 @@
 // The smoothing kernels (src/sph/kernel.hpp): normalisation, lattice moments, gradient consistency and
-// the quartic's negative tail (paper eq. 9, model.md, numerics.md).
+// the quartic's negative tail (paper eq. 9, docs/model.md, docs/numerics.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -189,7 +189,7 @@ TEST(KernelLattice, GradientMomentNearIdentityAndMatchesDerivedParameters) {
       EXPECT_NEAR(lattice_gradient_moment(type, ratio), s.gxx, 1e-10) << kernel_name(type) << " h = " << ratio;
     }
   }
-  // numerics.md: the quartic's moment at h = dx, 1.2 dx, 1.3 dx, 1.5 dx.
+  // docs/numerics.md: the quartic's moment at h = dx, 1.2 dx, 1.3 dx, 1.5 dx.
   EXPECT_NEAR(lattice_gradient_moment(KernelType::quartic, 1.0), 1.068, 1e-3);
   EXPECT_NEAR(lattice_gradient_moment(KernelType::quartic, 1.2), 0.921, 1e-3);
   EXPECT_NEAR(lattice_gradient_moment(KernelType::quartic, 1.3), 0.978, 1e-3);

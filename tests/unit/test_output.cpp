@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "output/output_error.hpp"
+#include "common/output_error.hpp"
 #include "output/progress.hpp"
 #include "output/summary_writer.hpp"
 #include "output/timeseries_writer.hpp"

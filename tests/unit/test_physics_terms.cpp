@@ -5,7 +5,7 @@
 // exact up to rounding:
 //   continuity (eq. 11), pressure gradient (eq. 10, first term, with the 1/M correction), strain rate
 //   (eq. 12) and viscous force (eq. 10, second term), Darcy drag local and smoothed (eq. 10, third term,
-//   interstitial form of model.md), Forchheimer and gravity (body_forces.hpp), equation of state
+//   interstitial form of docs/model.md), Forchheimer and gravity (body_forces.hpp), equation of state
 //   (eq. 13), the derived sound speed / time step / dimensionless groups of the 1D validation case
 //   (eq. 14), and the wall particles' pressure and no-slip mirror velocity (Adami et al. 2012).
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "boundary/wall_boundary.hpp"
-#include "boundary/wall_normals.hpp"
+#include "geometry/wall_normals.hpp"
 #include "case/case_loader.hpp"
 #include "geometry/mold.hpp"
 #include "physics/body_forces.hpp"
@@ -374,7 +374,7 @@ TEST(DerivedParameters, SoundSpeedTimeStepAndGroupsOfTheStrip) {
   EXPECT_EQ(d.time_step_limit, "CFL");
   EXPECT_NEAR(d.fill_time_lower_bound, 1.5, 1e-9);
   EXPECT_NEAR(d.reynolds_number, rho0 * eps * U * std::sqrt(K) / mu, 1e-12);
-  EXPECT_LT(d.reynolds_number, 0.1);  // Re << 1 (model.md)
+  EXPECT_LT(d.reynolds_number, 0.1);  // Re << 1 (docs/model.md)
   EXPECT_NEAR(d.pore_radius, std::sqrt(8.0 * K / eps), 1e-15);
   EXPECT_NEAR(d.pore_radius, 1.265e-4, 0.001e-4);
   EXPECT_NEAR(d.darcy_relaxation_time, rho0 * K / (eps * mu), 1e-15);

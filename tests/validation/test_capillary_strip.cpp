@@ -1,5 +1,5 @@
 // The CSF capillary force (eqs. 18-19) on the 1D strip: with a capillary pressure p_c at the front the
-// gate pressure is eps U mu x_f / K + p_c (model.md), i.e. lowered by |p_c| for a wetting resin.
+// gate pressure is eps U mu x_f / K + p_c (docs/model.md), i.e. lowered by |p_c| for a wetting resin.
 // A 2 cm strip at 0.1 m/s run twice in lockstep, without and with p_c = -5 kPa (5 % of the Darcy
 // pressure at the end of the strip); the difference of the gate pressures isolates the capillary jump.
 #include <gtest/gtest.h>

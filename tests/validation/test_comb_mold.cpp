@@ -1,4 +1,4 @@
-// Case 2 of cases.md (paper section 6.2, Figs. 8-10): the comb mold, 8 x 6 cm with three circular
+// Case 2 of docs/cases.md (paper section 6.2, Figs. 8-10): the comb mold, 8 x 6 cm with three circular
 // cavities and five branches, at 2.5 mm (every edge of the reconstruction is a multiple of 2.5 mm, so
 // each 1 cm branch holds 4 particle columns; the paper's 1 mm takes 60 times longer), with the
 // examples' Wendland C2 kernel (see the case files: the quartic pairs particles on this mold):

@@ -108,7 +108,7 @@ TEST(DarcyRadial, ConstantPressureFrontRadiusFollowsTheAnalyticRelation) {
 TEST(DarcyCase1, GatePressureAndFillTimesMatchTheFiniteVolumeOracle) {
   const Case c = example("paper/case1_single_gate.toml");
   Case darcy = c;
-  darcy.simulation.solver = "darcy";
+  darcy.simulation.solver = lcmsph::SolverKind::darcy;
   DarcySolver s(darcy);
   const Mold mold(c.mold, c.gates, c.vents);
   oracle::DarcyFillOracle fv(mold, oracle::settings_from_case(c));

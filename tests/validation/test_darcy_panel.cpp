@@ -2,7 +2,7 @@
 // CI: the 1 m x 0.5 m panel (examples/darcy/panel_1m_2bar.toml: 2 bar along a short edge, a vent
 // along the other) at 5 mm instead of 2 mm (20,000 particles when full), forced onto AMG. The flow is
 // 1D at constant pressure: x_f = sqrt(2 K P t / (eps mu)). Checked until the front is 40 cm in
-// (about 10 s of wall time); the whole 2 mm fill is in the README (536 s, front within -0.96..-0.17 %).
+// (about 10 s of wall time); the whole 2 mm fill is in docs/validation.md (536 s, front within -0.96..-0.17 %).
 #include <gtest/gtest.h>
 
 #include <cmath>

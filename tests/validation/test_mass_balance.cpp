@@ -14,6 +14,7 @@
 
 #include "case/case_loader.hpp"
 #include "solvers/fill_solver.hpp"
+#include "solvers/solver_registry.hpp"
 
 namespace {
 

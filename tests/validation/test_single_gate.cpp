@@ -1,4 +1,4 @@
-// Case 1 of cases.md (paper section 6.1) at the paper's resolution (dx = 1 mm, quartic kernel) for its
+// Case 1 of docs/cases.md (paper section 6.1) at the paper's resolution (dx = 1 mm, quartic kernel) for its
 // first 0.5 s (21 % filled, long before resin reaches a vent at about 1.4 s):
 // - the wetted area grows as U w t (Fig. 5: slope U w / A = 1 / 2.4 s) within 1 %. The gate turns a
 //   whole row of 20 buffer particles into resin every dx / U = 0.02 s, so the wetted area is a staircase

@@ -1,10 +1,10 @@
 // Paper section 5.1 (Fig. 3): 1D infusion at constant velocity against the analytic solution
-// x_f = U t and P_inlet = eps U mu x_f / K (eq. 21 with the interstitial velocity of model.md).
+// x_f = U t and P_inlet = eps U mu x_f / K (eq. 21 with the interstitial velocity of docs/model.md).
 //
 // CI runs the shipped examples (examples/validation/strip_1d_u*.toml) on a 4 cm strip instead of
 // 15 cm, at the same resolution and with the numerics of the full strip (its sound speed from eq. 14
 // and so its time step), so the test sees exactly what the first 4 cm of the shipped case see. The
-// full 15 cm examples meet the same bounds (README, "Validation"); they take minutes per velocity.
+// full 15 cm examples meet the same bounds (docs/validation.md); they take minutes per velocity.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // edge at 0.05 m/s, one 2 mm vent on the left edge at the bottom-left corner, walls everywhere else,
 // dx = 1 mm, h = 1.5 dx, the Table 1 resin. Checks that the walls hold (no resin outside the outline,
 // no leaked particle), that the resin is accounted for, and that the wetted area grows at U w
-// (model.md, "2D mass balance at constant rate": U w / A = 2 per second) before resin reaches the vent.
+// (docs/model.md, "2D mass balance at constant rate": U w / A = 2 per second) before resin reaches the vent.
 //
 // Bookkeeping. Mass is conserved exactly: the resin mass equals the mass of the gate-buffer particles
 // that became resin (tracked here step by step) minus what left. The *volume* is not: the filled

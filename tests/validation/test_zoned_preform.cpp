@@ -1,5 +1,5 @@
 // Zoned and anisotropic preforms (issue 6) against analytic references:
-//   1D strip across a porosity and permeability step (model.md, "Porosity that varies in space"): the
+//   1D strip across a porosity and permeability step (docs/model.md, "Porosity that varies in space"): the
 //     front moves at U in zone 1 and U eps1 / eps2 in zone 2; the pressure gradient is eps1 U mu / K_zone
 //     in each (the flux eps1 U is the same in both);
 //   1D strip with K1 at an angle to the strip: the walls force the flow along x, so the pressure falls
@@ -23,7 +23,7 @@
 #include "physics/capillary_csf.hpp"
 #include "physics/permeability_tensor.hpp"
 #include "solvers/darcy_solver.hpp"
-#include "solvers/wcsph_solver.hpp"
+#include "solvers/solver_registry.hpp"
 
 namespace {
 
@@ -49,10 +49,7 @@ Case strip(const std::string& solver, double length, std::vector<std::string> ex
   return lcmsph::load_case_from_string(text.str(), path, sets);
 }
 
-std::unique_ptr<FillSolver> make_solver(const Case& c) {
-  if (c.simulation.solver == "darcy") return std::make_unique<lcmsph::DarcySolver>(c);
-  return std::make_unique<lcmsph::WcsphSolver>(c);
-}
+std::unique_ptr<FillSolver> make_solver(const Case& c) { return lcmsph::make_fill_solver(c); }
 
 // Runs until the front's extent reaches x; returns the time.
 double run_to(FillSolver& solver, double x) {
