@@ -7,8 +7,11 @@
 `plot` writes snapshots.png, wetted_fraction.png, gate_pressure.png, fill_time_map.png and, for
 a run with sensors (sensors.csv), sensors.png (default FIG_DIR: OUT_DIR/figures). `compare`
 writes gate_pressure_compare.png, wetted_fraction_compare.png, front_shapes_compare.png and
-compare.json, and prints the front numbers. One `wrote PATH` line per file on stdout; notes about skipped figures on stderr. Bad input
-gives one `lcmsph plot: error: ...` line on stderr and exit status 2.
+compare.json, and prints the front numbers. Both then write manifest.json: what each figure shows
+(lcmsph_figures/manifest.py). A run directory is read through the files lcmsph wrote there,
+geometry.json included; the case file is not read again. One `wrote PATH` line per file on
+stdout; notes about skipped figures on stderr. Bad input gives one `lcmsph plot: error: ...` line
+on stderr and exit status 2.
 
 Needs Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy.
 """

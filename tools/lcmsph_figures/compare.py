@@ -2,12 +2,12 @@
 (the paper's Fig. 7: the fronts when their centre has advanced the same distance below the gate).
 
 `front_comparison` does the numbers (importable, no drawing); `compare_runs` writes the figures,
-prints nothing, and returns the lines to print and the dict written to compare.json.
+compare.json (the numbers) and manifest.json (what each figure shows, see manifest.py), prints
+nothing, and returns the lines to print and the dict written to compare.json.
 """
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -19,9 +19,13 @@ from .drawing import (CM, GATE_STYLES, KPA, RUN_COLOURS, draw_mold, mold_aspect,
 from .figures import fmt_time
 from .fill_map import (NotALatticeError, centreline_reach, dry_time, front_profile, gate_frame,
                        lattice_map, profile_difference, profile_width, time_at_depth)
-from .run_data import RunData
+from .manifest import drawn_from, jsonable, plot_series, write_json, write_manifest
+from .run_data import RunData, pressure_column
 
 DEFAULT_DEPTH_FRACTION = 0.6  # of the distance from the gate to the opposite wall
+GATE_PRESSURE = "gate_pressure_compare.png"
+WETTED_FRACTION = "wetted_fraction_compare.png"
+FRONTS = "front_shapes_compare.png"
 
 
 def colour(k: int) -> str:
@@ -36,7 +40,8 @@ def default_labels(runs: list[RunData]) -> list[str]:
     return [f"{r.path.resolve().parent.name}/{r.name}" for r in runs]
 
 
-def plot_gate_pressure_compare(runs, labels, path: Path, notes: list[str]) -> Path | None:
+def plot_gate_pressure_compare(runs, labels, path: Path, notes: list[str],
+                               record: dict) -> Path | None:
     if not any(r.gate_pressures() for r in runs):
         notes.append(f"no run has gate pressure columns: skipped {path.name}")
         return None
@@ -44,8 +49,10 @@ def plot_gate_pressure_compare(runs, labels, path: Path, notes: list[str]) -> Pa
     for k, (run, label) in enumerate(zip(runs, labels)):
         gates = run.gate_pressures()
         for g, (name, p) in enumerate(gates):
-            ax.plot(run.time, p * KPA, color=colour(k), ls=GATE_STYLES[g % len(GATE_STYLES)],
-                    lw=1.6, label=f"{label}: gate {name}" if len(gates) > 1 else label)
+            plot_series(ax, record, name, run.time, p * KPA,
+                        drawn_from(run.series_path.name, pressure_column(name), KPA), run=label,
+                        color=colour(k), ls=GATE_STYLES[g % len(GATE_STYLES)], lw=1.6,
+                        label=f"{label}: gate {name}" if len(gates) > 1 else label)
     ax.set_xlim(0, max(float(np.nanmax(r.time)) for r in runs))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("gate pressure relative to ambient (kPa)")
@@ -55,17 +62,19 @@ def plot_gate_pressure_compare(runs, labels, path: Path, notes: list[str]) -> Pa
     return save(fig, path)
 
 
-def plot_wetted_fraction_compare(runs, labels, path: Path) -> Path:
+def plot_wetted_fraction_compare(runs, labels, path: Path, record: dict) -> Path:
     fig, ax = plt.subplots(figsize=(7.5, 4.8), layout="constrained")
     top = 5.0
     for k, (run, label) in enumerate(zip(runs, labels)):
-        ax.plot(run.time, 100 * run.filled_fraction, color=colour(k), lw=1.8, label=label)
+        plot_series(ax, record, "filled_fraction", run.time, 100 * run.filled_fraction,
+                    drawn_from(run.series_path.name, "filled_fraction", 100.0), run=label,
+                    color=colour(k), lw=1.8, label=label)
         top = max(top, float(np.nanmax(100 * run.filled_fraction, initial=0.0)))
         t_lb = run.fill_time_lower_bound()
         if t_lb:
             tl = np.linspace(0.0, float(np.nanmax(run.time)), 100)
-            ax.plot(tl, 100 * np.minimum(tl / t_lb, 1.0), color="black", lw=0.8, ls="--",
-                    zorder=3)
+            plot_series(ax, record, "U w / A slope", tl, 100 * np.minimum(tl / t_lb, 1.0),
+                        run=label, color="black", lw=0.8, ls="--", zorder=3)
     handles, _ = ax.get_legend_handles_labels()
     handles.append(Line2D([], [], color="black", lw=0.8, ls="--", label="U w / A slope (each run)"))
     ax.set_xlim(0, max(float(np.nanmax(r.time)) for r in runs))
@@ -110,7 +119,7 @@ def front_comparison(runs: list[RunData], labels: list[str], depth: float | None
         else:
             try:
                 lm = lattice_map(run.fill_time.x, run.fill_time.y, run.fill_time.t,
-                                 run.spacing())
+                                 run.spacing)
             except NotALatticeError as e:
                 notes.append(f"{run.fill_time.path}: {e}: run {label} left out of the fronts")
         maps.append(lm)
@@ -160,9 +169,9 @@ def front_comparison(runs: list[RunData], labels: list[str], depth: float | None
             "depth_source": source, "runs": out_runs}
 
 
-def plot_front_shapes(runs, labels, result: dict, path: Path) -> Path | None:
+def plot_front_shapes(runs, labels, result: dict, path: Path, record: dict) -> Path | None:
     """The fronts fill_time = t* of the runs on the first run's mold (top), and their depth
-    below the gate along the gate (bottom)."""
+    below the gate along the gate (bottom: one series per run, u and depth in cm)."""
     ref = runs[0]
     drawn = [(k, e) for k, e in enumerate(result["runs"]) if e["t_star_s"] is not None]
     if not drawn:
@@ -182,13 +191,14 @@ def plot_front_shapes(runs, labels, result: dict, path: Path) -> Path | None:
     ax.plot([p[0] * CM], [p[1] * CM], marker="x", color="black", ms=7, zorder=6)
     for k, e in drawn:
         run = runs[k]
-        lm = lattice_map(run.fill_time.x, run.fill_time.y, run.fill_time.t, run.spacing())
+        lm = lattice_map(run.fill_time.x, run.fill_time.y, run.fill_time.t, run.spacing)
         closed = lm.with_dry_as(dry_time(lm, run.final_time()))
         ax.contour(lm.xc * CM, lm.yc * CM, np.ma.masked_invalid(closed.t),
                    levels=[e["t_star_s"]], colors=[colour(k)], linewidths=1.8, zorder=4)
+        record.setdefault("fronts", []).append({"run": e["label"], "t_star_s": e["t_star_s"]})
         u, prof = e["profile"]["u_m"], e["profile"]["depth_m"]
-        bx.plot(u * CM, prof * CM, color=colour(k), lw=1.6,
-                label=f"{e['label']}: t* = {fmt_time(e['t_star_s'])} s")
+        plot_series(bx, record, "front depth", u * CM, prof * CM, run=e["label"], color=colour(k),
+                    lw=1.6, label=f"{e['label']}: t* = {fmt_time(e['t_star_s'])} s")
     ax.set_title(f"Fronts when their centre is {d * CM:.2f} cm into the mold from gate "
                  f"'{result['gate']}'\n(x: that point on the gate's centre line; red: gates, "
                  "blue: vents)", fontsize=10)
@@ -203,20 +213,6 @@ def plot_front_shapes(runs, labels, result: dict, path: Path) -> Path | None:
     return save(fig, path)
 
 
-def _jsonable(value):
-    if isinstance(value, dict):
-        return {k: _jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _jsonable(value.tolist())
-    if isinstance(value, (float, np.floating)):
-        return float(value) if math.isfinite(value) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    return value
-
-
 def run_overview(run: RunData, label: str) -> dict:
     pressures = {name: float(np.nanmax(p)) if np.isfinite(p).any() else None
                  for name, p in run.gate_pressures()}
@@ -228,20 +224,38 @@ def run_overview(run: RunData, label: str) -> dict:
             "max_gate_pressure_Pa": pressures}
 
 
+def front_lines(front: dict) -> list[str]:
+    """The front comparison in words: its depth, each run's t* and width, and the shape
+    differences against the first run."""
+    d = front["depth_m"]
+    lines = [f"front comparison depth: {d * CM:.2f} cm from gate '{front['gate']}' along its "
+             f"inward normal ({front['depth_source']})"]
+    for e in front["runs"]:
+        t, width = e["t_star_s"], e["front_width_m"]
+        lines.append(f"{e['label']}: front at depth {d * CM:.2f} cm: t* = "
+                     + (f"{t:.4g} s" if t is not None else e["status"])
+                     + (f", front width along the gate {width * CM:.2f} cm"
+                        if width is not None else ""))
+    for e in front["runs"][1:]:
+        diff = e["front_difference_mm"]
+        lines.append(f"{e['label']}: front shape difference vs {front['reference']}: "
+                     + (f"max {diff['max']:.2f} mm, rms {diff['rms']:.2f} mm ({diff['samples']} "
+                        "samples)" if diff and diff["max"] is not None else "n/a"))
+    return lines
+
+
 def compare_runs(runs: list[RunData], labels: list[str], fig_dir: Path,
                  depth: float | None = None) -> tuple[list[Path], list[str], list[str], dict]:
-    """All comparison figures and compare.json into fig_dir.
+    """All comparison figures, compare.json and manifest.json into fig_dir.
     Returns (files written, notes, result lines to print, the compare.json dict)."""
     notes: list[str] = []
-    lines: list[str] = []
-    written = []
-    for out in (plot_gate_pressure_compare(runs, labels, fig_dir / "gate_pressure_compare.png",
-                                           notes),
-                plot_wetted_fraction_compare(runs, labels, fig_dir /
-                                             "wetted_fraction_compare.png")):
-        if out is not None:
-            written.append(out)
+    records: dict[str, dict] = {name: {} for name in (GATE_PRESSURE, WETTED_FRACTION, FRONTS)}
+    written = [plot_gate_pressure_compare(runs, labels, fig_dir / GATE_PRESSURE, notes,
+                                          records[GATE_PRESSURE]),
+               plot_wetted_fraction_compare(runs, labels, fig_dir / WETTED_FRACTION,
+                                            records[WETTED_FRACTION])]
     overview = [run_overview(r, lab) for r, lab in zip(runs, labels)]
+    lines = []
     for o in overview:
         p = ", ".join(f"max p_{g} {v * KPA:.1f} kPa" for g, v in o["max_gate_pressure_Pa"].items()
                       if v is not None)
@@ -249,34 +263,14 @@ def compare_runs(runs: list[RunData], labels: list[str], fig_dir: Path,
                      f"{100 * o['final_filled_fraction']:.1f} % filled" + (f", {p}" if p else ""))
     front = front_comparison(runs, labels, depth, notes)
     if front is not None:
-        out = plot_front_shapes(runs, labels, front, fig_dir / "front_shapes_compare.png")
-        if out is not None:
-            written.append(out)
-        else:
-            notes.append("no run has a front at the comparison depth: skipped "
-                         "front_shapes_compare.png")
-        d = front["depth_m"]
-        lines.append(f"front comparison depth: {d * CM:.2f} cm from gate '{front['gate']}' "
-                     f"along its inward normal ({front['depth_source']})")
-        for e in front["runs"]:
-            t = e["t_star_s"]
-            width = e["front_width_m"]
-            lines.append(f"{e['label']}: front at depth {d * CM:.2f} cm: t* = "
-                         + (f"{t:.4g} s" if t is not None else e["status"])
-                         + (f", front width along the gate {width * CM:.2f} cm"
-                            if width is not None else ""))
-        for e in front["runs"][1:]:
-            diff = e["front_difference_mm"]
-            if diff and diff["max"] is not None:
-                lines.append(f"{e['label']}: front shape difference vs {front['reference']}: "
-                             f"max {diff['max']:.2f} mm, rms {diff['rms']:.2f} mm "
-                             f"({diff['samples']} samples)")
-            else:
-                lines.append(f"{e['label']}: front shape difference vs {front['reference']}: "
-                             "n/a")
-    result = _jsonable({"runs": overview, "front": front, "lines": lines})
-    fig_dir.mkdir(parents=True, exist_ok=True)
-    json_path = fig_dir / "compare.json"
-    json_path.write_text(json.dumps(result, indent=2) + "\n")
-    written.append(json_path)
-    return written, notes, lines, result
+        written.append(plot_front_shapes(runs, labels, front, fig_dir / FRONTS, records[FRONTS]))
+        if written[-1] is None:
+            notes.append(f"no run has a front at the comparison depth: skipped {FRONTS}")
+        lines += front_lines(front)
+    written = [p for p in written if p is not None]
+    figures = {p.name: records[p.name] for p in written}
+    result = {"runs": overview, "front": front, "lines": lines}
+    written.append(write_json(fig_dir / "compare.json", result))
+    written.append(write_manifest(fig_dir, figures, runs=[{"label": label, "path": str(run.path)}
+                                                          for run, label in zip(runs, labels)]))
+    return written, notes, lines, jsonable(result)

@@ -28,13 +28,15 @@ def snapshot_dry_spot_handles(run: RunData, times) -> list[Line2D]:
     return []
 
 
-def draw_dry_spots_on_snapshot(ax, run: RunData, locate: DrySpotLocator, t: float):
+def draw_dry_spots_on_snapshot(ax, run: RunData, locate: DrySpotLocator, t: float) -> list[int]:
     """A marker, with its area and air pressure at time t, for each dry spot there at t, where
-    `locate` puts it."""
-    for spot in _dry_spots_at(run, t):
+    `locate` puts it. Returns the numbers of the spots marked."""
+    spots = _dry_spots_at(run, t)
+    for spot in spots:
         draw_dry_spot_marker(ax, run.mold, locate(spot, t),
                              dry_spot_text(spot.number, spot.area_at(t), spot.pressure_at(t)),
                              fontsize=6.5)
+    return [spot.number for spot in spots]
 
 
 def _dry_spots_at(run: RunData, t: float) -> list[DrySpot]:
@@ -58,7 +60,7 @@ class DrySpotLocator:
         if not run.dry_spots or nodes is None or nodes.x.size == 0:
             return
         try:
-            self.lm = lattice_map(nodes.x, nodes.y, nodes.t, run.spacing())
+            self.lm = lattice_map(nodes.x, nodes.y, nodes.t, run.spacing)
         except NotALatticeError:
             return
         spots = run.dry_spot_nodes
@@ -101,12 +103,12 @@ class DrySpotLocator:
 
 
 def draw_dry_spots_on_map(ax, run: RunData, lm: LatticeMap | None,
-                          notes: list[str]) -> list[Line2D]:
+                          notes: list[str]) -> tuple[list[Line2D], dict]:
     """The dry spots on the fill-time map: each one that lasted to the end outlined round its
     nodes in dry_spots.csv (put on the map's lattice lm) and labelled with its area and air
     pressure at the end; each one without nodes there (filled before the end, or no usable
     dry_spots.csv) marked where it was trapped. Returns the legend handles (none without
-    spots)."""
+    spots) and the spots' numbers, {"outlined": [...], "marked": [...]}."""
     outlined: set[int] = set()
     nodes = run.dry_spot_nodes
     if nodes is not None and nodes.x.size:
@@ -136,7 +138,8 @@ def draw_dry_spots_on_map(ax, run: RunData, lm: LatticeMap | None,
         handles.append(dry_spot_marker_handle("dry spot filled before the end (where it was "
                                               "trapped)" if filled else
                                               "dry spot (where it was trapped)"))
-    return handles
+    return handles, {"outlined": sorted(index + 1 for index in outlined),
+                     "marked": [spot.number for spot in marked]}
 
 
 def _outline_dry_spots(ax, run: RunData, lm: LatticeMap, notes: list[str]) -> set[int]:

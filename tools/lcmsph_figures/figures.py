@@ -1,13 +1,15 @@
 """The figures of one run: snapshots, wetted fraction, gate pressure, sensor pressure,
-fill-time map.
+fill-time map, and the manifest.json of what they show.
 
-Each plot_* function writes one PNG and returns its path, or returns None and appends a line to
-`notes` when the run lacks what the figure needs.
+Each plot_* function writes one PNG and returns its path, filling `record` with what it drew (its
+entry in manifest.json), or returns None and appends a line to `notes` when the run lacks what the
+figure needs.
 """
 
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,7 +25,9 @@ from .drawing import (CM, KPA, RUN_COLOURS, draw_mold, fmt_time, legend_columns,
 from .dry_spot_figures import (DrySpotLocator, draw_dry_spots_on_map, draw_dry_spots_on_snapshot,
                                snapshot_dry_spot_handles)
 from .fill_map import NotALatticeError, dry_time, lattice_map
-from .run_data import RunData, SnapshotFrame
+from .manifest import (add_marker, drawn_from, plot_marker, plot_series, value_range,
+                       write_manifest)
+from .run_data import RunData, SnapshotFrame, pressure_column
 from .vtp import RESIN, WALL
 
 DRY_COLOUR = "#ff69b4"
@@ -112,12 +116,15 @@ def _padded_aspect(run: RunData, margin: float = 0.04) -> float:
     return (xmax - xmin + 2 * pad) / (ymax - ymin + 2 * pad)
 
 
-def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str],
+                   record: dict) -> Path | None:
     chosen = choose_snapshots(run)
     if not chosen:
         notes.append(f"no snapshots in {run.path} (no particles.pvd): skipped {path.name}")
         return None
     snaps = [(run.load_snapshot(f), frac) for f, frac in chosen]
+    panels = [{"time_s": snap.time, "file": os.path.relpath(frame.path, run.path),
+               "filled_fraction": frac} for (frame, _), (snap, frac) in zip(chosen, snaps)]
     pressures = np.concatenate([s["pressure"][s.of_kind(RESIN)] for s, _ in snaps]) * KPA \
         if all("pressure" in s.arrays for s, _ in snaps) else np.array([])
     pressures = pressures[np.isfinite(pressures)]
@@ -130,6 +137,7 @@ def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Pa
         vmax = vmin + 1.0
     norm = Normalize(vmin, vmax)
     cmap = plt.get_cmap("viridis")
+    record.update(panels=panels, pressure_range_kPa=[vmin, vmax])
 
     handles = [Line2D([], [], ls="", marker="o", color=cmap(0.6), label="resin (colour: pressure)"),
                Line2D([], [], ls="", marker="o", color=WALL_PARTICLE_COLOUR,
@@ -142,10 +150,10 @@ def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Pa
     layout = snapshot_layout(len(snaps), _padded_aspect(run), [h.get_label() for h in handles])
     fig.set_size_inches(*layout.size)
     axes = [fig.add_axes(rect) for rect in layout.panels]
-    for ax, (snap, frac) in zip(axes, snaps):
+    for ax, (snap, frac), panel in zip(axes, snaps, panels):
         mold_axes(ax, run.mold)
         draw_mold(ax, run.mold)
-        draw_dry_spots_on_snapshot(ax, run, locate, snap.time)
+        panel["dry_spots"] = draw_dry_spots_on_snapshot(ax, run, locate, snap.time)
         ax.set_title(f"t = {fmt_time(snap.time)} s, {100 * frac:.0f} % filled", fontsize=10)
     fig.colorbar(ScalarMappable(norm, cmap), cax=fig.add_axes(layout.colorbar),
                  label="resin pressure (kPa)")
@@ -155,46 +163,48 @@ def plot_snapshots(run: RunData, path: Path, title: str, notes: list[str]) -> Pa
                  y=1.0 - 0.3 / layout.size[1], va="center")
 
     fig.canvas.draw()  # lay out first, so that a dot can be one particle spacing wide
-    dx = run.spacing() or _median_spacing(snaps[0][0])
-    for ax, (snap, _) in zip(axes, snaps):
+    dx = run.spacing
+    for ax, (snap, _), panel in zip(axes, snaps, panels):
         size = (0.95 * dx * points_per_metre(ax, fig)) ** 2
         wall, resin = snap.of_kind(WALL), snap.of_kind(RESIN)
-        ax.scatter(snap.x[wall] * CM, snap.y[wall] * CM, s=size, c=WALL_PARTICLE_COLOUR,
-                   marker="o", linewidths=0, zorder=1)
+        drawn = ax.scatter(snap.x[wall] * CM, snap.y[wall] * CM, s=size, c=WALL_PARTICLE_COLOUR,
+                           marker="o", linewidths=0, zorder=1)
+        panel["wall_particles"] = len(drawn.get_offsets())
         colours = ({"c": snap["pressure"][resin] * KPA, "cmap": cmap, "norm": norm}
                    if "pressure" in snap.arrays else {"color": cmap(0.6)})
-        ax.scatter(snap.x[resin] * CM, snap.y[resin] * CM, s=size, marker="o", linewidths=0,
-                   zorder=2, **colours)
+        drawn = ax.scatter(snap.x[resin] * CM, snap.y[resin] * CM, s=size, marker="o",
+                           linewidths=0, zorder=2, **colours)
+        panel["resin_particles"] = len(drawn.get_offsets())
     return save(fig, path)
 
 
-def _median_spacing(snap) -> float:
-    xs = np.unique(np.round(snap.x, 12))
-    d = np.diff(xs)
-    return float(np.median(d[d > 0])) if d.size else 1e-3
-
-
-def plot_wetted_fraction(run: RunData, path: Path, title: str, notes: list[str]) -> Path:
+def plot_wetted_fraction(run: RunData, path: Path, title: str, notes: list[str],
+                         record: dict) -> Path:
     t, f = run.time, run.filled_fraction
     fig, ax = plt.subplots(figsize=(7.0, 4.5), layout="constrained")
-    ax.plot(t, 100 * f, color="#1f77b4", lw=1.8, label="SPH filled fraction")
+    plot_series(ax, record, "filled_fraction", t, 100 * f,
+                drawn_from(run.series_path.name, "filled_fraction", 100.0), color="#1f77b4", lw=1.8,
+                label="SPH filled fraction")
     t_lb = run.fill_time_lower_bound()
     tmax = float(np.nanmax(t)) if np.isfinite(t).any() else 1.0
     if t_lb:
         tl = np.linspace(0.0, tmax, 200)
-        ax.plot(tl, 100 * np.minimum(tl / t_lb, 1.0), color="black", lw=1.0, ls="--",
-                label=f"U w / A slope (A / U w = {fmt_time(t_lb)} s)")
+        plot_series(ax, record, "U w / A slope", tl, 100 * np.minimum(tl / t_lb, 1.0),
+                    color="black", lw=1.0, ls="--",
+                    label=f"U w / A slope (A / U w = {fmt_time(t_lb)} s)")
     else:
         notes.append(f"{run.path}: no fill_time_lower_bound_s and no gate velocities: "
                      "analytic line left out")
     t_vent = run.first_vent_contact_time()
     if t_vent is not None:
+        add_marker(record, "first_vent_contact", t_vent)
         ax.axvline(t_vent, color="#1f4fd6", ls="--", lw=1.0,
                    label=f"first vent contact, t = {fmt_time(t_vent)} s")
     marks = run.time_to_fraction()
     for (k, v), marker in zip(marks.items(), "osD^vP*"):
-        ax.plot([v], [100 * k], ls="", marker=marker, ms=6, color="#d62728", zorder=5,
-                clip_on=False, label=f"{100 * k:g} % filled at t = {fmt_time(v)} s")
+        plot_marker(ax, record, "time_to_fraction", v, 100 * k, {"fraction": k}, ls="",
+                    marker=marker, ms=6, color="#d62728", zorder=5, clip_on=False,
+                    label=f"{100 * k:g} % filled at t = {fmt_time(v)} s")
     ax.set_xlim(0, tmax)
     top = [float(np.nanmax(100 * f, initial=0.0))] + [100 * k for k in marks]
     if t_lb:
@@ -209,14 +219,17 @@ def plot_wetted_fraction(run: RunData, path: Path, title: str, notes: list[str])
     return save(fig, path)
 
 
-def plot_gate_pressure(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+def plot_gate_pressure(run: RunData, path: Path, title: str, notes: list[str],
+                       record: dict) -> Path | None:
     gates = run.gate_pressures()
     if not gates:
         notes.append(f"{run.path}: no p_<gate>_Pa columns in timeseries.csv: skipped {path.name}")
         return None
     fig, ax = plt.subplots(figsize=(7.0, 4.5), layout="constrained")
     for name, p in gates:
-        ax.plot(run.time, p * KPA, lw=1.6, label=name)
+        plot_series(ax, record, name, run.time, p * KPA,
+                    drawn_from(run.series_path.name, pressure_column(name), KPA), lw=1.6,
+                    label=name)
     ax.set_xlim(0, float(np.nanmax(run.time)))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("gate pressure relative to ambient (kPa)")
@@ -226,7 +239,8 @@ def plot_gate_pressure(run: RunData, path: Path, title: str, notes: list[str]) -
     return save(fig, path)
 
 
-def plot_sensors(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+def plot_sensors(run: RunData, path: Path, title: str, notes: list[str],
+                 record: dict) -> Path | None:
     """Each sensor's pressure against time, with a marker where resin first reached it."""
     if run.sensor_series is None:
         return None  # a case without [[sensor]] tables: nothing to say
@@ -241,11 +255,14 @@ def plot_sensors(run: RunData, path: Path, title: str, notes: list[str]) -> Path
         colour = RUN_COLOURS[k % len(RUN_COLOURS)]
         t_wet = run.sensor_first_wet(name)
         when = "never wetted" if t_wet is None else f"wet at t = {fmt_time(t_wet)} s"
-        ax.plot(t, p * KPA, color=colour, lw=1.6, label=f"{name}: {when}")
+        plot_series(ax, record, name, t, p * KPA,
+                    drawn_from(run.sensor_path.name, pressure_column(name), KPA), color=colour,
+                    lw=1.6, label=f"{name}: {when}")
         if t_wet is not None:
             wetted = True
-            ax.plot([t_wet], [_pressure_at(t, p, t_wet) * KPA], ls="", marker="o", ms=6,
-                    color=colour, mec="black", mew=0.8, zorder=5, clip_on=False)
+            plot_marker(ax, record, "first_wet", t_wet, _pressure_at(t, p, t_wet) * KPA,
+                        {"sensor": name}, ls="", marker="o", ms=6, color=colour, mec="black",
+                        mew=0.8, zorder=5, clip_on=False)
     handles, _ = ax.get_legend_handles_labels()
     if wetted:
         handles.append(Line2D([], [], ls="", marker="o", ms=6, color="white", mec="black",
@@ -273,7 +290,8 @@ def contour_levels(tmax: float, nbins: int = 8) -> np.ndarray:
     return levels[(levels > 0) & (levels < tmax - 0.25 * step)]
 
 
-def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -> Path | None:
+def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str],
+                       record: dict) -> Path | None:
     nodes = run.fill_time
     if nodes is None:
         notes.append(f"no fill_time.csv in {run.path}: skipped {path.name}")
@@ -291,10 +309,14 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
     levels = contour_levels(tmax) if wet.any() else np.array([])
     lm = None
     try:
-        lm = lattice_map(nodes.x, nodes.y, nodes.t, run.spacing())
+        lm = lattice_map(nodes.x, nodes.y, nodes.t, run.spacing)
         xe, ye = lm.edges()
-        mesh = ax.pcolormesh(xe * CM, ye * CM, np.ma.masked_invalid(lm.t), cmap="viridis",
-                             norm=norm, shading="flat", zorder=0)
+        shown = np.ma.masked_invalid(lm.t)
+        mesh = ax.pcolormesh(xe * CM, ye * CM, shown, cmap="viridis", norm=norm, shading="flat",
+                             zorder=0)
+        record.update(drawn_as="lattice", nodes=int(lm.node.sum()),
+                      wetted_nodes=int(shown.count()), dry_nodes=int(lm.dry.sum()),
+                      fill_time_range_s=value_range(shown.compressed()))
         if lm.dry.any():
             ax.pcolormesh(xe * CM, ye * CM, np.ma.masked_where(~lm.dry, lm.dry.astype(float)),
                           cmap=ListedColormap([DRY_COLOUR]), shading="flat", zorder=0)
@@ -305,7 +327,8 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
             ax.clabel(cs, fmt=lambda v: f"{v:g} s", fontsize=7, inline=True)
     except NotALatticeError as e:
         notes.append(f"{nodes.path}: {e}; drawn on a triangulation instead")
-        mesh = _triangulated_map(ax, run, nodes, norm, levels)
+        mesh = _triangulated_map(ax, run, nodes, norm, levels, record)
+    record["contour_levels_s"] = levels
     fig.colorbar(mesh, cax=ax.inset_axes([1.03, 0.0, 0.025, 1.0]), label="fill time (s)")
     handles = draw_mold(ax, run.mold)
     n_dry = int((~wet).sum())
@@ -314,7 +337,8 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
         filled = run.summary.get("status") == "filled"
         handles.append(Patch(color=DRY_COLOUR, label="never wetted (dry spot)" if filled
                              else f"not wetted{end_text} (end of run)"))
-    handles += draw_dry_spots_on_map(ax, run, lm, notes)
+    spot_handles, record["dry_spots"] = draw_dry_spots_on_map(ax, run, lm, notes)
+    handles += spot_handles
     # The legend goes below the axes, in a band the layout keeps free for it.
     ncol = legend_columns([h.get_label() for h in handles], width - 0.6)
     band = 0.25 * math.ceil(len(handles) / ncol) + 0.2  # inches
@@ -328,18 +352,20 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str]) -
     return save(fig, path)
 
 
-def _triangulated_map(ax, run, nodes, norm, levels):
+def _triangulated_map(ax, run, nodes, norm, levels, record: dict):
     """Fallback for nodes off a lattice: a Delaunay triangulation without long triangles."""
     from matplotlib.tri import Triangulation
     x, y = nodes.x * CM, nodes.y * CM
     tri = Triangulation(x, y)
-    dx = (run.spacing() or 1e-3) * CM
+    dx = run.spacing * CM
     pts = np.column_stack([x, y])[tri.triangles]
     edges = np.linalg.norm(pts - np.roll(pts, 1, axis=1), axis=2).max(axis=1)
     wet = nodes.wetted
     tri.set_mask((edges > 1.5 * math.sqrt(2) * dx) | ~wet[tri.triangles].all(axis=1))
     t = np.where(wet, nodes.t, 0.0)
     mesh = ax.tripcolor(tri, t, cmap="viridis", norm=norm, shading="gouraud", zorder=0)
+    record.update(drawn_as="triangulation", nodes=int(t.size), wetted_nodes=int(wet.sum()),
+                  dry_nodes=int((~wet).sum()), fill_time_range_s=value_range(t[wet]))
     if levels.size:
         cs = ax.tricontour(tri, t, levels=levels, colors="white", linewidths=0.8, zorder=2)
         ax.clabel(cs, fmt=lambda v: f"{v:g} s", fontsize=7, inline=True)
@@ -348,16 +374,20 @@ def _triangulated_map(ax, run, nodes, norm, levels):
 
 
 def plot_run(run: RunData, fig_dir: Path, title: str | None = None) -> tuple[list[Path], list[str]]:
-    """Every single-run figure into fig_dir. Returns (files written, notes)."""
+    """Every single-run figure into fig_dir, then manifest.json of what they show. Returns (files
+    written, notes)."""
     title = title or run.name
     notes: list[str] = []
-    written = []
+    written, figures = [], {}
     for name, fn in (("snapshots.png", plot_snapshots), ("wetted_fraction.png",
                                                           plot_wetted_fraction),
                      ("gate_pressure.png", plot_gate_pressure),
                      ("sensors.png", plot_sensors),
                      ("fill_time_map.png", plot_fill_time_map)):
-        out = fn(run, fig_dir / name, title, notes)
+        record: dict = {}
+        out = fn(run, fig_dir / name, title, notes, record)
         if out is not None:
             written.append(out)
+            figures[name] = record
+    written.append(write_manifest(fig_dir, figures, run=str(run.path)))
     return written, notes

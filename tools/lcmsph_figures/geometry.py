@@ -1,9 +1,10 @@
-"""The mold of a case as plain geometry: the outline, the holes, the gates, the vents, the
-preform zones and the sensors.
+"""The mold of a run as plain geometry: the outline, the holes, the gates, the vents, the
+preform zones and the sensors; and the numbers of the case the figures and the reproduction checks
+use (spacing, fill threshold, resin, bulk preform).
 
-Built from the `[mold]`, `[[gate]]`, `[[vent]]`, `[[zone]]` and `[[sensor]]` tables of a run's
-case.toml (all lengths in metres). Used for drawing and for the directions and distances the
-comparison figures need.
+Built from the run's geometry.json, which `lcmsph run` writes beside case.toml: the case as the run
+resolved it, in SI units (all lengths in metres). The case file itself is read by lcmsph only.
+Used for drawing and for the directions and distances the comparison figures need.
 """
 
 from __future__ import annotations
@@ -15,8 +16,32 @@ import numpy as np
 from matplotlib.path import Path as MplPath
 
 
-class CaseGeometryError(ValueError):
-    """The case's mold, gates, vents, zones or sensors are not laid out as expected."""
+GEOMETRY_FORMAT, GEOMETRY_VERSION = "lcmsph-geometry", 1
+
+
+class GeometryError(ValueError):
+    """geometry.json is not laid out as expected."""
+
+
+@dataclass
+class Preform:
+    """The fibre preform's numbers, of the bulk or of a zone (as the run resolved them)."""
+
+    porosity: float
+    permeability: float  # K1, m^2
+    permeability_2: float  # K2, m^2
+    angle: float  # direction of K1, degrees counter-clockwise from x
+    forchheimer: float
+
+    @property
+    def anisotropic(self) -> bool:
+        return self.permeability_2 != self.permeability
+
+
+@dataclass
+class Resin:
+    viscosity: float  # Pa s
+    density: float  # kg/m^3
 
 
 @dataclass
@@ -86,7 +111,7 @@ class Zone:
     name: str
     points: np.ndarray  # (n, 2) m, not closed
     holes: list[np.ndarray] = field(default_factory=list)  # (n, 2) m each, not closed
-    label: str = ""  # the preform numbers it sets, e.g. "eps 0.4, K 2e-10 m²"
+    label: str = ""  # its preform numbers that differ from the bulk's, e.g. "eps 0.4, K 2e-10 m²"
 
     def boundaries(self) -> list[np.ndarray]:
         """Closed polylines of the outline and of each hole, m."""
@@ -247,50 +272,57 @@ def _ray_circle_hits(origin, direction, centre, radius):
     return [-b - root, -b + root]
 
 
-# ---- building from the case dict -----------------------------------------------------------------
+# ---- building from geometry.json -----------------------------------------------------------------
 
-def _point(value, what: str) -> np.ndarray:
-    try:
-        p = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise CaseGeometryError(f"{what} is not a point [x, y]") from None
-    if p.shape != (2,):
-        raise CaseGeometryError(f"{what} is not a point [x, y]")
-    return p
+@dataclass
+class CaseGeometry:
+    """geometry.json: the mold and the case's numbers, as the run resolved them."""
 
-
-def _points(value, what: str, minimum: int) -> np.ndarray:
-    try:
-        p = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise CaseGeometryError(f"{what} is not a list of points [[x, y], ...]") from None
-    if p.ndim != 2 or p.shape[1] != 2 or p.shape[0] < minimum:
-        raise CaseGeometryError(f"{what} is not a list of at least {minimum} points [[x, y], ...]")
-    return p
+    mold: Mold
+    spacing: float  # m, the particle spacing dx
+    fill_threshold: float  # filled fraction at which the run counts the mold as filled
+    resin: Resin
+    preform: Preform  # the bulk's; a zone's own are in its label where they differ
 
 
-def _openings(tables, section: str, named_holes: dict | None = None) -> list[Opening]:
-    if tables is None:
-        return []
-    if not isinstance(tables, list):
-        raise CaseGeometryError(f"[[{section}]] is not an array of tables")
-    result = []
-    for i, t in enumerate(tables):
-        if not isinstance(t, dict):
-            raise CaseGeometryError(f"[[{section}]] entry {i + 1} is not a table")
-        name = str(t.get("name", f"{section}{i + 1}"))
-        velocity = t.get("velocity")
-        velocity = float(velocity) if isinstance(velocity, (int, float)) else None
-        if "hole" in t and named_holes is not None:
-            hole = named_holes.get(str(t["hole"]))
-            if hole is None:
-                raise CaseGeometryError(f"{section} '{name}' runs round no named circle hole")
-            ring = hole.boundary()
-            result.append(Opening(name, ring[0], ring[0], velocity, ring))
-            continue
-        result.append(Opening(name, _point(t.get("from"), f"{section} '{name}' from"),
-                              _point(t.get("to"), f"{section} '{name}' to"), velocity))
-    return result
+def geometry_from_json(data) -> CaseGeometry:
+    """The CaseGeometry of a parsed geometry.json. Checks the structure only (lcmsph has checked the
+    case); raises GeometryError where it is not the layout of version 1."""
+    if not isinstance(data, dict) or data.get("format") != GEOMETRY_FORMAT:
+        raise GeometryError(f"not an {GEOMETRY_FORMAT} file (no \"format\": \"{GEOMETRY_FORMAT}\")")
+    if data.get("version") != GEOMETRY_VERSION:
+        raise GeometryError(f"version {data.get('version')!r}; this tool reads version "
+                            f"{GEOMETRY_VERSION}")
+    bulk = _preform(_table(data, "preform", ""), "preform")
+    holes = _each(data, "holes", _hole)
+    mold = Mold(outline=_points(_key(data, "outline", ""), "outline", 3), holes=holes,
+                gates=_each(data, "gates", _gate, holes), vents=_each(data, "vents", _opening),
+                zones=_each(data, "zones", _zone, bulk), sensors=_each(data, "sensors", _sensor))
+    resin = _table(data, "resin", "")
+    return CaseGeometry(mold=mold, spacing=_number(data, "spacing_m", ""),
+                        fill_threshold=_number(data, "fill_threshold", ""),
+                        resin=Resin(_number(resin, "viscosity_Pa_s", "resin"),
+                                    _number(resin, "density_kg_m3", "resin")),
+                        preform=bulk)
+
+
+def preform_label(zone: Preform, bulk: Preform) -> str:
+    """The zone's preform numbers that differ from the bulk's, as a short text ("" when none do):
+    its porosity, its permeability (K, or K1, K2 and the angle of K1 where it is anisotropic) and
+    its Forchheimer coefficient."""
+    parts = []
+    if zone.porosity != bulk.porosity:
+        parts.append(f"eps {_number_text(zone.porosity)}")
+    if (zone.permeability, zone.permeability_2, zone.angle) != (bulk.permeability,
+                                                                 bulk.permeability_2, bulk.angle):
+        if zone.anisotropic:
+            parts.append(f"K1 {_number_text(zone.permeability)}, K2 "
+                         f"{_number_text(zone.permeability_2)} m² at {_number_text(zone.angle)}°")
+        else:
+            parts.append(f"K {_number_text(zone.permeability)} m²")
+    if zone.forchheimer != bulk.forchheimer:
+        parts.append(f"Forchheimer {_number_text(zone.forchheimer)}")
+    return ", ".join(parts)
 
 
 def _number_text(value: float) -> str:
@@ -302,103 +334,111 @@ def _number_text(value: float) -> str:
     return text
 
 
-def _zone_label(t: dict, name: str) -> str:
-    """The preform numbers a [[zone]] table sets, as a short text ("" when it sets none)."""
-    numbers = {}
-    for key in ("porosity", "permeability", "permeability_2", "angle", "forchheimer"):
-        if key in t:
-            value = t[key]
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise CaseGeometryError(f"zone '{name}' {key} is not a number")
-            numbers[key] = float(value)
-    parts = []
-    if "porosity" in numbers:
-        parts.append(f"eps {_number_text(numbers['porosity'])}")
-    if "permeability_2" in numbers:
-        k1 = _number_text(numbers["permeability"]) if "permeability" in numbers else "?"
-        angle = f" at {_number_text(numbers['angle'])}°" if "angle" in numbers else ""
-        parts.append(f"K1 {k1}, K2 {_number_text(numbers['permeability_2'])} m²{angle}")
-    elif "permeability" in numbers:
-        parts.append(f"K {_number_text(numbers['permeability'])} m²")
-    if "forchheimer" in numbers:
-        parts.append(f"Forchheimer {_number_text(numbers['forchheimer'])}")
-    return ", ".join(parts)
+def _path(where: str, key: str) -> str:
+    """Where a value is in the file, e.g. gates[0].from ("" for the top level)."""
+    return f"{where}.{key}" if where else key
 
 
-def _zones(tables) -> list[Zone]:
-    """The [[zone]] tables (each with optional [[zone.hole]] tables) as Zones, in case order."""
-    if tables is None:
-        return []
-    if isinstance(tables, dict):
-        tables = [tables]
-    if not isinstance(tables, list):
-        raise CaseGeometryError("[[zone]] is not an array of tables")
-    result = []
-    for i, t in enumerate(tables):
-        if not isinstance(t, dict):
-            raise CaseGeometryError(f"[[zone]] entry {i + 1} is not a table")
-        name = str(t.get("name", f"zone{i + 1}"))
-        if "points" not in t:
-            raise CaseGeometryError(f"zone '{name}' has no points")
-        points = _points(t["points"], f"zone '{name}' points", 3)
-        raw_holes = t.get("hole", [])
-        if isinstance(raw_holes, dict):
-            raw_holes = [raw_holes]
-        if not isinstance(raw_holes, list):
-            raise CaseGeometryError(f"zone '{name}' hole is not an array of tables")
-        holes = []
-        for k, h in enumerate(raw_holes):
-            if not isinstance(h, dict):
-                raise CaseGeometryError(f"zone '{name}' hole entry {k + 1} is not a table")
-            holes.append(_points(h.get("points"), f"zone '{name}' hole {k + 1} points", 3))
-        result.append(Zone(name, points, holes, _zone_label(t, name)))
-    return result
+def _key(table: dict, key: str, where: str):
+    if key not in table:
+        raise GeometryError(f"no \"{_path(where, key)}\"")
+    return table[key]
 
 
-def _sensors(tables) -> list[Sensor]:
-    """The [[sensor]] tables as Sensors, in case order."""
-    if tables is None:
-        return []
-    if isinstance(tables, dict):
-        tables = [tables]
-    if not isinstance(tables, list):
-        raise CaseGeometryError("[[sensor]] is not an array of tables")
-    result = []
-    for i, t in enumerate(tables):
-        if not isinstance(t, dict):
-            raise CaseGeometryError(f"[[sensor]] entry {i + 1} is not a table")
-        name = str(t.get("name", f"sensor{i + 1}"))
-        if "at" not in t:
-            raise CaseGeometryError(f"sensor '{name}' has no point at = [x, y]")
-        result.append(Sensor(name, _point(t["at"], f"sensor '{name}' at")))
-    return result
+def _table(table: dict, key: str, where: str) -> dict:
+    value = _key(table, key, where)
+    if not isinstance(value, dict):
+        raise GeometryError(f"{_path(where, key)} is not an object")
+    return value
 
 
-def mold_from_case(case: dict) -> Mold:
-    """The Mold of a parsed case.toml. Raises CaseGeometryError on a malformed layout."""
-    mold = case.get("mold")
-    if not isinstance(mold, dict) or "outline" not in mold:
-        raise CaseGeometryError("no [mold] outline")
-    outline = _points(mold["outline"], "mold.outline", 3)
-    holes = []
-    named_holes = {}
-    raw_holes = mold.get("hole", [])
-    if isinstance(raw_holes, dict):
-        raw_holes = [raw_holes]
-    for i, h in enumerate(raw_holes or []):
-        if not isinstance(h, dict):
-            raise CaseGeometryError(f"mold.hole entry {i + 1} is not a table")
-        centre = h.get("centre", h.get("center"))
-        if centre is not None:
-            radius = h.get("radius")
-            if not isinstance(radius, (int, float)) or radius <= 0:
-                raise CaseGeometryError(f"mold.hole entry {i + 1} has no positive radius")
-            holes.append(Hole(centre=_point(centre, f"mold.hole {i + 1} centre"),
-                              radius=float(radius)))
-            if "name" in h:
-                named_holes[str(h["name"])] = holes[-1]
-        else:
-            holes.append(Hole(points=_points(h.get("points"), f"mold.hole {i + 1} points", 3)))
-    return Mold(outline, holes, _openings(case.get("gate"), "gate", named_holes),
-                _openings(case.get("vent"), "vent"), _zones(case.get("zone")),
-                _sensors(case.get("sensor")))
+def _each(data: dict, key: str, build, *args) -> list:
+    """build(table, "key[k]", *args) for each object k of the list data[key] ([] without it)."""
+    tables = data.get(key, [])
+    if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
+        raise GeometryError(f"{key} is not a list of objects")
+    return [build(t, f"{key}[{k}]", *args) for k, t in enumerate(tables)]
+
+
+def _number(table: dict, key: str, where: str) -> float:
+    value = _key(table, key, where)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise GeometryError(f"{_path(where, key)} is not a number")
+    return float(value)
+
+
+def _name(table: dict, where: str) -> str:
+    name = _key(table, "name", where)
+    if not isinstance(name, str):
+        raise GeometryError(f"{_path(where, 'name')} is not a string")
+    return name
+
+
+def _point(value, where: str) -> np.ndarray:
+    p = _array(value)
+    if p.shape != (2,):
+        raise GeometryError(f"{where} is not a point [x, y]")
+    return p
+
+
+def _points(value, where: str, minimum: int) -> np.ndarray:
+    p = _array(value)
+    if p.ndim != 2 or p.shape[1] != 2 or p.shape[0] < minimum:
+        raise GeometryError(f"{where} is not a list of at least {minimum} points [[x, y], ...]")
+    return p
+
+
+def _array(value) -> np.ndarray:
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        return np.zeros(0)
+
+
+def _preform(table: dict, where: str) -> Preform:
+    keys = ("porosity", "permeability_m2", "permeability_2_m2", "angle_deg", "forchheimer")
+    return Preform(*(_number(table, key, where) for key in keys))
+
+
+def _hole(table: dict, where: str) -> Hole:
+    kind = table.get("kind")
+    if kind == "circle":
+        return Hole(centre=_point(_key(table, "centre", where), f"{where}.centre"),
+                    radius=_number(table, "radius", where))
+    if kind == "polygon":
+        return Hole(points=_points(_key(table, "points", where), f"{where}.points", 3))
+    raise GeometryError(f"{where}.kind is {kind!r}, not \"polygon\" or \"circle\"")
+
+
+def _opening(table: dict, where: str, velocity: float | None = None) -> Opening:
+    return Opening(_name(table, where), _point(_key(table, "from", where), f"{where}.from"),
+                   _point(_key(table, "to", where), f"{where}.to"), velocity)
+
+
+def _gate(table: dict, where: str, holes: list[Hole]) -> Opening:
+    """A gate: a segment of the outline, or (with "hole") the boundary of that circle hole. Its
+    velocity is the constant infusion velocity (None for a pressure gate or a ramp)."""
+    velocity = table.get("velocity_m_s")
+    if velocity is not None:
+        velocity = _number(table, "velocity_m_s", where)
+    hole = table.get("hole")
+    if hole is None:
+        return _opening(table, where, velocity)
+    if isinstance(hole, bool) or not isinstance(hole, int) or not 0 <= hole < len(holes) \
+            or not holes[hole].is_circle:
+        raise GeometryError(f"{where}.hole is {hole!r}, not the index of a circle hole")
+    ring = holes[hole].boundary()
+    return Opening(_name(table, where), ring[0], ring[0], velocity, ring)
+
+
+def _sensor(table: dict, where: str) -> Sensor:
+    return Sensor(_name(table, where), _point(_key(table, "at", where), f"{where}.at"))
+
+
+def _zone(table: dict, where: str, bulk: Preform) -> Zone:
+    holes = _key(table, "holes", where)
+    if not isinstance(holes, list):
+        raise GeometryError(f"{where}.holes is not a list")
+    return Zone(_name(table, where), _points(_key(table, "points", where), f"{where}.points", 3),
+                [_points(h, f"{where}.holes[{k}]", 3) for k, h in enumerate(holes)],
+                preform_label(_preform(table, where), bulk))

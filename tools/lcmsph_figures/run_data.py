@@ -3,15 +3,17 @@
     from lcmsph_figures.run_data import load_run
     run = load_run("runs/case1")
     run.series["time_s"], run.series["filled_fraction"]   # numpy arrays keyed by column name
-    run.summary["status"], run.case["preform"]["porosity"]
+    run.summary["status"], run.geometry.preform.porosity, run.spacing
     run.fill_time                                          # FillTimeNodes or None
     run.sensor_series                                      # sensors.csv columns, or None
     run.dry_spots, run.dry_spot_nodes                      # summary.json's dry_spots, dry_spots.csv
     for frame in run.snapshots(): snap = run.load_snapshot(frame)
 
-Every problem with a file raises RunDataError, whose message names the file. Optional files
-that are missing (summary.json, fill_time.csv, sensors.csv, the snapshots) are not errors: load_run leaves
-the matching attribute empty and adds a line to `run.notes`. The dry spots only annotate figures,
+Every problem with a file raises RunDataError, whose message names the file. timeseries.csv and
+geometry.json (the mold and the case's numbers, as the run resolved them) are required: the case
+file itself is read by lcmsph only. Optional files that are missing (summary.json, fill_time.csv,
+sensors.csv, the snapshots) are not errors: load_run leaves the matching attribute empty and adds a
+line to `run.notes`. The dry spots only annotate figures,
 so a malformed summary.json entry or dry_spots.csv is left out with a note instead of an error.
 """
 
@@ -21,16 +23,20 @@ import csv
 import json
 import math
 import re
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from .geometry import CaseGeometryError, Mold, mold_from_case
+from .geometry import CaseGeometry, GeometryError, Mold, geometry_from_json
 from .vtp import Snapshot, VtpError, read_pvd, read_vtp
 
 _GATE_PRESSURE = re.compile(r"^p_(.+)_Pa$")
+
+
+def pressure_column(name: str) -> str:
+    """The column of a gate's (timeseries.csv) or a sensor's (sensors.csv) pressure."""
+    return f"p_{name}_Pa"
 
 
 class RunDataError(Exception):
@@ -116,9 +122,9 @@ class RunData:
     name: str
     series: dict[str, np.ndarray]  # timeseries.csv columns by name
     columns: list[str]  # in file order
+    series_path: Path  # timeseries.csv, or the .partial of a run that has not ended
     summary: dict  # summary.json ({} if missing)
-    case: dict  # case.toml
-    mold: Mold
+    geometry: CaseGeometry  # geometry.json
     fill_time: FillTimeNodes | None = None
     sensor_series: dict[str, np.ndarray] | None = None  # sensors.csv columns by name
     sensor_path: Path | None = None
@@ -189,17 +195,19 @@ class RunData:
         ok = np.isfinite(self.time) & np.isfinite(self.filled_fraction)
         return np.interp(t, self.time[ok], self.filled_fraction[ok])
 
-    # ---- summary and case ---------------------------------------------------------------------
+    # ---- geometry and summary -----------------------------------------------------------------
 
-    def spacing(self) -> float | None:
-        """Particle spacing dx, m: summary.json, else the case's sph.spacing."""
-        dx = self.summary.get("spacing_m")
-        if not isinstance(dx, (int, float)):
-            dx = self.case.get("sph", {}).get("spacing")
-        return float(dx) if isinstance(dx, (int, float)) and dx > 0 else None
+    @property
+    def mold(self) -> Mold:
+        return self.geometry.mold
+
+    @property
+    def spacing(self) -> float:
+        """Particle spacing dx, m."""
+        return self.geometry.spacing
 
     def fill_time_lower_bound(self) -> float | None:
-        """A / sum(U w), s: summary.json, else computed from the case (None without velocities)."""
+        """A / sum(U w), s: summary.json, else from the gates' velocities (None without)."""
         t = self.summary.get("fill_time_lower_bound_s")
         if isinstance(t, (int, float)) and math.isfinite(t) and t > 0:
             return float(t)
@@ -302,17 +310,7 @@ def _is_number(text: str) -> bool:
         return False
 
 
-def _read_case(path: Path) -> dict:
-    try:
-        with open(path, "rb") as f:
-            return tomllib.load(f)
-    except OSError as e:
-        raise RunDataError(f"cannot read {path}: {e.strerror or e}") from None
-    except tomllib.TOMLDecodeError as e:
-        raise RunDataError(f"cannot read {path}: not valid TOML ({e})") from None
-
-
-def _read_summary(path: Path) -> dict:
+def _read_json_object(path: Path) -> dict:
     try:
         with open(path) as f:
             data = json.load(f)
@@ -421,8 +419,19 @@ def _sensors_path(path: Path) -> Path | None:
     return None
 
 
+def read_geometry(path: Path) -> CaseGeometry:
+    """geometry.json; a run directory without it was written by an lcmsph from before it."""
+    if not path.is_file():
+        raise RunDataError(f"{path.parent}: no geometry.json (written by an older lcmsph); run the "
+                           "case again")
+    try:
+        return geometry_from_json(_read_json_object(path))
+    except GeometryError as e:
+        raise RunDataError(f"{path}: {e}") from None
+
+
 def load_run(path: Path | str) -> RunData:
-    """Read a run directory: timeseries.csv and case.toml (required), summary.json,
+    """Read a run directory: timeseries.csv and geometry.json (required), summary.json,
     fill_time.csv, sensors.csv and dry_spots.csv (optional). Snapshots are listed and read on
     demand."""
     path = Path(path)
@@ -444,18 +453,11 @@ def load_run(path: Path | str) -> RunData:
             raise RunDataError(f"{ts}: no column {needed}")
     if len(series["time_s"]) == 0:
         raise RunDataError(f"{ts}: no data rows")
-    case_path = path / "case.toml"
-    if not case_path.is_file():
-        raise RunDataError(f"no case.toml in {path}")
-    case = _read_case(case_path)
-    try:
-        mold = mold_from_case(case)
-    except CaseGeometryError as e:
-        raise RunDataError(f"{case_path}: {e}") from None
+    geometry = read_geometry(path / "geometry.json")
     summary_path = path / "summary.json"
     summary = {}
     if summary_path.is_file():
-        summary = _read_summary(summary_path)
+        summary = _read_json_object(summary_path)
     else:
         notes.append(f"no summary.json in {path} (run not finished?)")
     ft_path = path / "fill_time.csv"
@@ -465,6 +467,7 @@ def load_run(path: Path | str) -> RunData:
     dry_spots = read_dry_spots(summary, summary_path, notes)
     dry_spot_nodes = _dry_spot_nodes_or_note(path, dry_spots, notes)
     return RunData(path=path, name=path.resolve().name, series=series, columns=columns,
-                   summary=summary, case=case, mold=mold, fill_time=fill_time,
+                   series_path=ts,
+                   summary=summary, geometry=geometry, fill_time=fill_time,
                    sensor_series=sensor_series, sensor_path=sensor_path, dry_spots=dry_spots,
                    dry_spot_nodes=dry_spot_nodes, notes=notes)

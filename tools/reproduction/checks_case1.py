@@ -11,7 +11,7 @@ import numpy as np
 from lcmsph_figures.compare import front_comparison
 from lcmsph_figures.drawing import KPA, RUN_COLOURS, plt, save
 
-from .markdown import SHOWN, Check, not_run, num, pct, verdict
+from .markdown import SHOWN, Check, Reading, not_run, num, pct, verdict
 
 CHECKED = ("case1_u005", "case1_u01")  # the full fills
 VELOCITY_RUNS = ("case1_u005", "case1_u0005", "case1_u01")  # Fig. 7, the reference first
@@ -63,8 +63,8 @@ def block_means(run):
     period dx / U long (the gate converts a whole row of particles at once; a mean over a shorter
     interval still shows the steps): (block start, block end, mean), from the second row on."""
     t, fm = run.time, run.series["filled_fraction_mean"]
-    dx, u = run.spacing(), run.mold.gates[0].velocity
-    period = dx / u if dx and u else 0.0
+    dx, u = run.spacing, run.mold.gates[0].velocity
+    period = dx / u if u else 0.0
     interval = float(np.median(np.diff(t))) if t.size > 1 else 1.0
     n = max(1, math.ceil(period / interval - 0.01))  # output intervals per block
     starts, ends, means = [], [], []
@@ -191,10 +191,10 @@ def _linear_fit_rms(x, y) -> float:
 
 
 def darcy_parameters(run) -> dict:
-    gate = run.mold.gates[0]
-    return {"eps": float(run.case["preform"]["porosity"]), "mu": float(run.case["resin"]["viscosity"]),
-            "K": float(run.case["preform"]["permeability"]), "U": float(gate.velocity),
-            "w": float(gate.length)}
+    """The numbers of the radial Darcy estimate: the bulk preform's, the resin's, the first gate's."""
+    g, gate = run.geometry, run.mold.gates[0]
+    return {"eps": g.preform.porosity, "mu": g.resin.viscosity, "K": g.preform.permeability,
+            "U": float(gate.velocity), "w": gate.length}
 
 
 def radial_darcy_pressure(run, t, r0_over_w: float = 0.5):
@@ -420,7 +420,7 @@ def front_shape_checks(runs, spacing_tol: float = 2.0) -> tuple[list[Check], dic
     fronts = [runs.finished(n) for n in present]
     notes: list[str] = []
     result = front_comparison(fronts, present, None, notes)
-    dx = fronts[0].spacing() or 1e-3
+    dx = fronts[0].spacing
     tol_mm = spacing_tol * dx * 1e3
     widths = []
     for entry in result["runs"]:
@@ -445,7 +445,7 @@ def front_shape_checks(runs, spacing_tol: float = 2.0) -> tuple[list[Check], dic
                                     f"the gate, where the reference front is {100 * where['depth_m']:.2f} "
                                     f"cm deep), RMS {diff['rms']:.2f} mm" + core,
                              f"max <= {tol_mm:g} mm ({spacing_tol:g} spacings)",
-                             verdict(diff["max"] <= tol_mm)))
+                             verdict(diff["max"] <= tol_mm), Reading.FRONT_FLANK))
     for n in VELOCITY_RUNS:
         if n not in present:
             out.append(not_run(f"{n}: front shape vs {ref_name} (Fig. 7)", f"max <= {tol_mm:g} mm", [n]))

@@ -8,13 +8,13 @@ import numpy as np
 
 from lcmsph_figures.drawing import KPA, RUN_COLOURS, plt, save
 
-from .markdown import SHOWN, Check, not_run, num, verdict
+from .markdown import SHOWN, Check, Reading, not_run, num, verdict
 
 ONE, THREE = "case2_one_gate", "case2_three_gates"
 BRANCH_FILLED = 0.95  # a branch is filled when 95 % of its nodes are wetted
 BRANCH_HALF = 0.5  # shown as well: when half of its nodes are wetted (every branch gets there)
 RATIO_FROM_FRACTION = 0.10  # the pressure ratio is averaged once 10 % of the mold is filled
-# cases.md's reconstruction, used only if the run's vents do not mark the branch ends (m)
+# the reconstruction in docs/cases.md, used only if the run's vents do not mark the branch ends (m)
 FALLBACK_BRANCHES = ((0.0, 0.01), (0.0175, 0.0275), (0.035, 0.045), (0.0525, 0.0625), (0.07, 0.08))
 FALLBACK_BRANCH_TOP = 0.025
 
@@ -39,12 +39,12 @@ def branch_fill_times(run) -> list[dict]:
     times at which 95 % and 50 % of its fill_time.csv nodes are wetted (None: never)."""
     ranges, top = branch_layout(run)
     nodes = run.fill_time
-    tol = 0.01 * (run.spacing() or 1e-3)  # a node on a branch's side wall belongs to neither
+    tol = 0.01 * run.spacing  # a node on a branch's side wall belongs to neither
     out = []
     # The row of nodes next to a branch's vent is left out: resin is removed as it crosses the vent
     # line, so a node less than a spacing above it never holds much more than half a cell of resin
     # and may never count as wetted, however full the branch is.
-    vent_row = run.mold.bbox()[2] + (run.spacing() or 1e-3)
+    vent_row = run.mold.bbox()[2] + run.spacing
     for k, (x0, x1) in enumerate(ranges, start=1):
         sel = (nodes.x > x0 + tol) & (nodes.x < x1 - tol) & (nodes.y < top - tol) & (nodes.y > vent_row)
         times = np.sort(np.where(np.isfinite(nodes.t[sel]), nodes.t[sel], np.inf))
@@ -189,7 +189,7 @@ def branch_checks(runs, branches: dict) -> list[Check]:
         never = [str(b["branch"]) for b in branches[ONE] if b["fill_time_s"] is None]
         out.append(Check(f"{ONE}: branch fill order", " -> ".join(map(str, order))
                          + (f" (not filled by the end of the run, so last: {', '.join(never)})"
-                            if never else ""), exp_order, verdict(ok)))
+                            if never else ""), exp_order, verdict(ok), Reading.BRANCH_ORDER))
     else:
         out.append(not_run(f"{ONE}: branch fill order", exp_order, [ONE]))
     if ONE in branches and THREE in branches:
@@ -199,7 +199,7 @@ def branch_checks(runs, branches: dict) -> list[Check]:
         ok = t1 is not None and t3 is not None and t3 < t1
         out.append(Check(f"{THREE}: whole fill vs one gate",
                          f"{num(t3)} s ({how3}) vs {num(t1)} s ({how1})", "shorter with three gates",
-                         verdict(ok)))
+                         verdict(ok), Reading.BRANCH_SPREAD))
         s1, s3 = spread(branches[ONE]), spread(branches[THREE])
         if s1 is not None and s3 is not None:
             value = f"{num(s3)} s vs {num(s1)} s"
@@ -210,7 +210,7 @@ def branch_checks(runs, branches: dict) -> list[Check]:
                 if any(b["fill_time_s"] is None for b in bs))
         out.append(Check(f"{THREE}: spread (max - min) of branch fill times vs one gate", value,
                          "smaller with three gates",
-                         verdict(s1 is not None and s3 is not None and s3 < s1)))
+                         verdict(s1 is not None and s3 is not None and s3 < s1), Reading.BRANCH_SPREAD))
         h1, h3 = spread(branches[ONE], "half_time_s"), spread(branches[THREE], "half_time_s")
         out.append(Check(f"branches half wetted ({100 * BRANCH_HALF:g} % of the nodes): order and spread",
                          f"{ONE}: {' -> '.join(map(str, fill_order(branches[ONE], 'half_time_s')))}, "
@@ -231,7 +231,8 @@ def branch_checks(runs, branches: dict) -> list[Check]:
     else:
         mean = mean_pressure_ratio(run)
         out.append(Check(title, num(mean, 4) if mean is not None else "no left/centre/right gates",
-                         "> 1 (paper: centre above sides)", verdict(mean is not None and mean > 1)))
+                         "> 1 (paper: centre above sides)", verdict(mean is not None and mean > 1),
+                         Reading.PRESSURE_RATIO))
     return out
 
 

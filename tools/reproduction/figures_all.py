@@ -41,7 +41,6 @@ class Figures:
         self.root = fig_root
         self.files: dict[tuple[str, str], Path] = {}
         self.notes: list[str] = []
-        self.compare: dict[str, dict] = {}
         self._log = log
 
     def add(self, key, path):
@@ -92,8 +91,7 @@ def make_figures(runs, all_runs, fig_root: Path, details: dict, log) -> Figures:
                 [runs.finished(n) for n in present], present, fig_root / f"compare_{group}"))
             if got is None:
                 continue
-            files, notes, lines, result = got
-            figs.compare[group] = result
+            files, notes, _, _ = got
             figs.notes += [f"compare_{group}: {n}" for n in notes]
             for f in files:
                 figs.add((f"compare_{group}", f.name), f)

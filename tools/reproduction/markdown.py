@@ -3,20 +3,36 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from dataclasses import dataclass
+from enum import Enum, auto
+from pathlib import Path
 
 PASS, FAIL, SHOWN, NOT_RUN = "PASS", "FAIL", "shown (not tested)", "not run"
 ERROR = "error"  # the check raised; the report says so instead of stopping
+CASES = Path(__file__).resolve().parents[2] / "docs" / "cases.md"  # where the cases are defined
+
+
+class Reading(Enum):
+    """What a failed check most likely means, as the report reads it (report.failure_reading)."""
+
+    FRONT_FLANK = auto()  # two fronts differ most on their flanks
+    BRANCH_ORDER = auto()  # the comb's branches fill in another order
+    BRANCH_SPREAD = auto()  # three gates do not fill the comb faster or more evenly
+    PRESSURE_RATIO = auto()  # the centre gate's pressure not above the side gates'
+    RESOLUTION_FIELDS = auto()  # the fields of the two resolutions differ
 
 
 @dataclass
 class Check:
-    """One row of the Checks table."""
+    """One row of the Checks table, and what the report makes of it if it fails (None: no
+    reading)."""
 
     name: str
     value: str
     expected: str
     result: str  # PASS, FAIL, SHOWN or NOT_RUN
+    reading: Reading | None = None
 
     def row(self):
         result = f"**{self.result}**" if self.result in (PASS, FAIL) else self.result
@@ -48,8 +64,21 @@ def image(path, base_dir, alt: str, width: str | None = None) -> str:
     return f"![{alt}]({rel})"
 
 
-def link(path, base_dir, text: str) -> str:
-    return f"[{text}]({os.path.relpath(path, base_dir).replace(os.sep, '/')})"
+def link(path, base_dir, text: str, fragment: str = "") -> str:
+    """A link relative to the markdown file's folder, to `#fragment` in the file if given."""
+    target = os.path.relpath(path, base_dir).replace(os.sep, "/")
+    return f"[{text}]({target}{'#' + fragment if fragment else ''})"
+
+
+def cases_link(base_dir, heading: str = "") -> str:
+    """A link to docs/cases.md, at the given heading (its text, e.g. "Case 1: single gate")."""
+    return link(CASES, base_dir, "docs/cases.md", heading_anchor(heading))
+
+
+def heading_anchor(heading: str) -> str:
+    """The anchor a markdown renderer gives a heading: lower case, punctuation dropped, spaces as
+    hyphens ("Case 1: single gate" -> "case-1-single-gate")."""
+    return re.sub(r"[^\w\- ]", "", heading.lower()).replace(" ", "-")
 
 
 def num(v, digits: int = 3) -> str:

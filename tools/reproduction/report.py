@@ -19,11 +19,12 @@ from . import checks_case3 as c3
 from . import resolution as res
 from . import sections
 from .figures_all import clean_figures, make_figures
-from .markdown import ERROR, FAIL, NOT_RUN, PASS, SHOWN, Check, num, seconds, table
+from .markdown import (ERROR, FAIL, NOT_RUN, PASS, SHOWN, Check, Reading, cases_link, num,
+                       seconds, table)
 from .study_runs import RUN_COMMAND, Runs, how_to_run, load_study_runs
 
 
-PAPER_VENT_FRACTION = 0.58  # cases.md: resin first reaches a vent at about 58 % filled
+PAPER_VENT_FRACTION = 0.58  # docs/cases.md, case 1: resin first reaches a vent at about 58 % filled
 
 
 def machine() -> str:
@@ -87,12 +88,12 @@ def compute_checks(runs, all_runs) -> tuple[dict, dict]:
     return rows, d
 
 
-def intro(studies, all_runs) -> list[str]:
+def intro(studies, all_runs, out_dir) -> list[str]:
     out = ["# Reproduction of the paper's section 6", "",
            "This report reproduces the studies of the paper's section 6 with lcmsph: the single-gate "
            "mold (case 1, Figs. 4-7), the comb mold with one gate and with three (case 2, Figs. 8-10) "
            "and the capillary pressure at the front (case 3, Fig. 11), plus the paper's resolution "
-           "statement (the cases are defined in shared/notes/cases.md). It was generated on a machine "
+           f"statement (the cases are defined in {cases_link(out_dir)}). It was generated on a machine "
            f"with {machine()} on {datetime.date.today().isoformat()} by `make reproduce`, which runs "
            f"`{RUN_COMMAND}`: the runs are cached in runs/reproduction/ (a run is reused while its case "
            "file and overrides are unchanged), so a second call only redraws the figures and this "
@@ -132,7 +133,7 @@ def runs_table(studies, all_runs) -> list[str]:
         run = sr.run
         summ = run.summary if run is not None else {}
         sim = run.final_time() if run is not None else None
-        dx = run.spacing() if run is not None and run.spacing() else s.spacing
+        dx = run.spacing if run is not None else s.spacing
         rows.append([f"`{s.name}`", s.purpose, f"{1e3 * dx:.3g}",
                      num(summ.get("particles_max")), num(summ.get("steps")),
                      f"{sim:.3g} s" if sim is not None else "",
@@ -229,27 +230,27 @@ def differences(rows: dict, details: dict) -> list[str]:
     fails = [c for section in rows.values() for c in section if c.result == FAIL]
     for c in fails:
         out.append(f"- **Check failed: {c.name}**: {c.value} (expected {c.expected}). "
-                   + failure_reading(c.name, details))
+                   + failure_reading(c.reading, details))
     if not fails:
         out.append("- No check failed on the runs that exist.")
     return out + [""]
 
 
-def failure_reading(name: str, details: dict) -> str:
-    """What a failed check most likely means (the reading, not an excuse)."""
-    if "front shape" in name:
+def failure_reading(reading: Reading | None, details: dict) -> str:
+    """What a failed check most likely means (the reading, not an excuse); "" without one."""
+    if reading is Reading.FRONT_FLANK:
         return ("The largest difference sits on the front's flank, where the front runs nearly along the "
                 "gate's normal, so that a sideways offset of a fraction of a particle spacing is a large "
                 "difference in depth; the RMS and the difference away from the flanks (in the value) "
                 "say how alike the fronts are.")
-    if "branch fill order" in name:
+    if reading is Reading.BRANCH_ORDER:
         return ("The branch order depends on how the resin splits around the cavities; at 2 mm a "
                 "branch is 5 particles wide, so the order of branches that fill within a few "
                 "hundredths of a second of each other is within the resolution's noise.")
-    if "p_centre" in name:
+    if reading is Reading.PRESSURE_RATIO:
         return ("The paper's comb dimensions are unknown; the ratio depends on how the resin paths "
                 "from each gate around the cavities into the branches compare in this reconstruction.")
-    if "spread" in name or "whole fill" in name:
+    if reading is Reading.BRANCH_SPREAD:
         b = details.get("branches") or {}
         text = ("Branches counted as not filled (their bottom row, at the vent, still dry when the run "
                 "stops at its fill threshold) leave the spread undefined; see the branch table.")
@@ -261,7 +262,7 @@ def failure_reading(name: str, details: dict) -> str:
                          "threshold (e.g. simulation.fill_threshold = 0.999) should give the last rows "
                          "time to fill.")
         return text
-    if name.startswith("resolution"):
+    if reading is Reading.RESOLUTION_FIELDS:
         r = details.get("resolution") or {}
         sweep = r.get("sweep") or []
         text = ("The difference falls as both fields are smoothed over a larger radius (particle "
@@ -293,7 +294,7 @@ def write_report(studies, runs_dir, out_dir) -> Path:
     rows, details = compute_checks(runs, all_runs)
     figs = make_figures(runs, all_runs, fig_root, details, log)
     ctx = sections.Context(runs, all_runs, figs, out_dir, details)
-    lines = intro(studies, all_runs) + checks_table(rows)
+    lines = intro(studies, all_runs, out_dir) + checks_table(rows)
     for what, fn in (("case 1", sections.case1_section), ("case 2", sections.case2_section),
                      ("case 3", sections.case3_section), ("resolution", sections.resolution_section)):
         lines += guarded(f"the {what} section", lambda fn=fn: fn(ctx),

@@ -19,7 +19,7 @@ from matplotlib.colors import Normalize, TwoSlopeNorm
 from lcmsph_figures.drawing import CM, KPA, draw_mold, mold_axes, plt, save
 from lcmsph_figures.vtp import RESIN
 
-from .markdown import Check, not_run, pct, verdict
+from .markdown import Check, Reading, not_run, pct, verdict
 
 COARSE, FINE = "case1_u005", "case1_u005_fine"
 AT_TIME = 1.0  # s
@@ -78,13 +78,12 @@ def particle_spacing_stats(run, t) -> dict | None:
     """Nearest-neighbour distances of the resin particles at the snapshot nearest t, in particle
     spacings: median and 5th percentile (1 on a square lattice), and the snapshot's time."""
     snap = snapshot_near(run, t)
-    dx = run.spacing()
-    if snap is None or not dx:
+    if snap is None:
         return None
     xy = resin_fields(snap)[0]
     if len(xy) < 2:
         return None
-    nn = nearest_neighbour_distances(xy) / dx
+    nn = nearest_neighbour_distances(xy) / run.spacing
     return {"median": float(np.median(nn)), "p5": float(np.percentile(nn, 5)), "t": float(snap.time)}
 
 
@@ -153,7 +152,7 @@ def resolution_comparison(coarse, fine, t=AT_TIME) -> dict | None:
         return None
     xc, pc, vc = resin_fields(sc)
     xf, pf, vf = resin_fields(sf)
-    dx = coarse.spacing()
+    dx = coarse.spacing
     interp, ok = shepard_onto(xc, xf, np.column_stack([pf, vf]), SHEPARD_RADIUS * dx)
     point = {"pressure": relative_l2(interp[ok, 0], pc[ok]),
              "velocity": relative_l2(interp[ok, 1:], vc[ok]), "particles": int(ok.sum()),
@@ -171,7 +170,7 @@ def resolution_comparison(coarse, fine, t=AT_TIME) -> dict | None:
     p_c, p_f = gate_pressure_at(coarse, t), gate_pressure_at(fine, t)
     a_c, a_f = wetted_fraction_at(coarse, t), wetted_fraction_at(fine, t)
     pc_dev = pc - shepard_onto(xc, xc, pc, 2.5 * dx)[0][:, 0]
-    return {"t_coarse": sc.time, "t_fine": sf.time, "dx_coarse": dx, "dx_fine": fine.spacing(),
+    return {"t_coarse": sc.time, "t_fine": sf.time, "dx_coarse": dx, "dx_fine": fine.spacing,
             "cell": cell, "spacing_stats": particle_spacing_stats(coarse, t),
             "sweep": smoothing_sweep(xc, pc, vc, xf, pf, vf),
             "mean_pressure": {"coarse_Pa": float(pc.mean()), "fine_Pa": float(pf.mean())},
@@ -237,8 +236,7 @@ def resolution_checks(runs) -> tuple[list[Check], dict | None]:
         out.append(Check(f"resolution: {label}, relative L2 at t = {result['t_coarse']:.2f} s "
                          f"(check: {result['cell'] * 1e3:g} mm grid)",
                          f"{result['cell'] * 1e3:g} mm grid {pct(g)}; pointwise (Shepard) {pct(p)}",
-                         expected,
-                         verdict(g < TOLERANCE)))
+                         expected, verdict(g < TOLERANCE), Reading.RESOLUTION_FIELDS))
     gp = result["gate_pressure"]
     out.append(Check("resolution: gate pressure at 1.0 s (line fit over the last 0.2 s)",
                      f"{pct(gp['rel'])} ({gp['coarse_Pa'] * KPA:.2f} vs {gp['fine_Pa'] * KPA:.2f} kPa)",

@@ -7,7 +7,7 @@ from . import checks_case1 as c1
 from . import checks_case2 as c2
 from . import checks_case3 as c3
 from . import resolution as res
-from .markdown import image, kpa, link, num, pct, table
+from .markdown import cases_link, image, kpa, link, num, pct, table
 from .study_runs import how_to_run
 
 
@@ -59,7 +59,8 @@ def case1_section(ctx: Context) -> list[str]:
                    f"within {pct(dev['max_rel'], 3)} of U w t / A ({dev['rows']} intervals from "
                    f"5 % filled); the least-squares slope is {100 * fit['slope_rel']:+.3f} % off U w / A "
                    f"with R^2 = {fit['r2']:.6f}. " + _fill_times_text(run))
-    out += ["", "cases.md expects the first vent contact at about 58 % filled, 1.4 s at 0.05 m/s. "
+    out += ["", f"{cases_link(ctx.out_dir, 'Case 1: single gate')} expects the first vent contact at "
+            "about 58 % filled, 1.4 s at 0.05 m/s. "
             "After it the filled fraction falls below the line: resin leaves through the vents while "
             "the last air lingers in the corners where two vents meet. "
             + ctx.links(c1.VELOCITY_RUNS, "wetted_fraction.png", "Per-run figures"), ""]
@@ -94,8 +95,8 @@ def case1_section(ctx: Context) -> list[str]:
         for n in front.get("notes", []):
             out.append(f"- note: {n}")
         widths = [e["front_width_m"] for e in front["runs"] if e["front_width_m"]]
-        dx = runs.finished(c1.VELOCITY_RUNS[0]).spacing()
-        if len(widths) > 1 and dx:
+        dx = runs.finished(c1.VELOCITY_RUNS[0]).spacing
+        if len(widths) > 1:
             spread_w = max(widths) - min(widths)
             out.append(f"The paper finds the faster front slightly narrower. Here the widths differ by at "
                        f"most {1e3 * spread_w:.1f} mm"
@@ -154,9 +155,10 @@ def _gate_pressure_text(details: dict) -> list[str]:
 def case2_section(ctx: Context) -> list[str]:
     runs = ctx.runs
     one, three = c2.ONE, c2.THREE
-    dx = [runs.finished(n).spacing() for n in (one, three) if runs.finished(n) is not None]
+    dx = [runs.finished(n).spacing for n in (one, three) if runs.finished(n) is not None]
     out = ["## Case 2: comb mold, one gate and three (paper section 6.2, Figs. 8-10)", "",
-           "The paper gives no dimensions for the parts; this is cases.md's reconstruction: a body "
+           "The paper gives no dimensions for the parts; this is the reconstruction in "
+           f"{cases_link(ctx.out_dir, 'Case 2: the comb mold')}: a body "
            "8 x 3.5 cm over five branches 1 cm wide and 2.5 cm long, three round cavities of radius "
            "0.6 cm, 1 cm gates at 0.05 m/s on the top edge, a vent at the end of each branch"
            + (f", run at dx = {1e3 * dx[0]:g} mm" if dx else "") + ".", ""]
@@ -181,18 +183,15 @@ def case2_section(ctx: Context) -> list[str]:
         unfilled = [(name, b) for name, bs in branches.items() for b in bs if b["fill_time_s"] is None]
         if unfilled:
             near = max(b["dry_within_m"] for _, b in unfilled if b["dry_within_m"] is not None)
-            dx = max(ctx.runs.finished(n).spacing() for n in branches)
-            threshold = ctx.runs.finished(next(iter(branches))).case.get("simulation", {}).get(
-                "fill_threshold")
+            dx = max(ctx.runs.finished(n).spacing for n in branches)
+            threshold = ctx.runs.finished(next(iter(branches))).geometry.fill_threshold
             out += ["Not filled: " + ", ".join(f"{name} branch {b['branch']}" for name, b in unfilled)
                     + f". Their dry nodes all lie within {1e3 * near:.1f} mm ({near / dx:.1f} spacings) "
-                    f"of the branch's end at the vent: the runs stop when "
-                    + (f"{100 * threshold:g} % of the mold is filled (simulation.fill_threshold)"
-                       if threshold else "the fill threshold is reached")
-                    + ", and the resin reaches the vents last, so the bottom row of some branches is still "
-                    "dry then. The times to 50 % wetted are defined for every branch.", ""]
-        out += [
-                ctx.fig("compare_case2", "branch_fill_times.png", "branch fill times"), ""]
+                    f"of the branch's end at the vent: the runs stop when {100 * threshold:g} % of "
+                    "the mold is filled (simulation.fill_threshold), and the resin reaches the vents "
+                    "last, so the bottom row of some branches is still dry then. The times to 50 % "
+                    "wetted are defined for every branch.", ""]
+        out += [ctx.fig("compare_case2", "branch_fill_times.png", "branch fill times"), ""]
     else:
         out += [f"*(not run; {how_to_run([one, three])})*", ""]
     out += ["### Centre/side gate pressure ratio", "",
@@ -261,7 +260,7 @@ def case3_section(ctx: Context) -> list[str]:
                    if s["shift_Pa"] is not None and s["p_c_Pa"] else "")
                 + (f", and its front runs up to {100 * lead['max_depth_lead_m']:.2f} cm ahead of the "
                    f"reference's (t = {lead['at_t']:.2f} s)" if lead else "")
-                + ". " + _csf_reading(csf, sr.run.spacing()), ""]
+                + ". " + _csf_reading(csf, sr.run.spacing), ""]
     return out
 
 
@@ -276,7 +275,7 @@ def _csf_reading(csf, dx) -> str:
                      "in the reference: " + ("the particles clump, the signature of the tensile "
                                              "instability of SPH under negative pressure." if clumped else
                                              "no clumping beyond the reference's."))
-    if lead and dx:
+    if lead:
         parts.append("Its front runs ahead of the reference's: the force on the front row pulls it on."
                      if lead["max_depth_lead_m"] > dx else
                      "The front does not run ahead of the reference's by more than a particle spacing.")

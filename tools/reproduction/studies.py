@@ -1,5 +1,5 @@
-"""The runs behind docs/reproduction/REPORT.md: the paper's section 6 studies (cases.md 1, 2, 3) and the
-resolution study, each with the resolution it is run at and why.
+"""The runs behind docs/reproduction/REPORT.md: the paper's section 6 studies (cases 1, 2, 3 of
+docs/cases.md) and the resolution study, each with the resolution it is run at and why.
 
 A run is a case file plus --set overrides; `end_time` stops a run early where the study needs only part
 of the fill (the run stops by itself at the case's fill threshold otherwise).
