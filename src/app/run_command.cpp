@@ -119,7 +119,7 @@ int run_command(const RunArguments& args) {
     options.interrupt = &received_signal;
     const RunOutcome outcome = run_simulation(run_case, options);
     fmt::print("results: {}\n", std::filesystem::absolute(out).string());
-    const bool interrupted = outcome.summary.status == "interrupted";
+    const bool interrupted = outcome.summary.status == RunStatus::interrupted;
     if (args.plot && !interrupted) {
       const int plotted = plot_command(out.string(), "");
       if (plotted != 0) fmt::print(stderr, "error: the run ended but its figures could not be drawn\n");

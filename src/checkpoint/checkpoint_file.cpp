@@ -12,6 +12,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/output_error.hpp"
+#include "common/state_stream.hpp"
 
 namespace lcmsph {
 
@@ -83,7 +84,7 @@ CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
     return result;
   }
   std::size_t at = sizeof(kMagic);
-  const auto version = get<std::uint32_t>(bytes, at);
+  const auto version = result.version = get<std::uint32_t>(bytes, at);
   const auto order = get<std::uint32_t>(bytes, at);
   const auto size = get<std::uint64_t>(bytes, at);
   const auto crc = get<std::uint32_t>(bytes, at);
@@ -133,6 +134,12 @@ std::optional<CheckpointDirectory::Found> CheckpointDirectory::newest_sound(std:
   for (const std::filesystem::path& file : files()) {
     CheckpointRead read = read_checkpoint_file(file);
     if (read.problem.empty()) return Found{file, std::move(read.payload)};
+    // Another lcmsph's checkpoints are all of its format: none of them can be continued.
+    if (read.version != kCheckpointFormatVersion)
+      throw CheckpointError(fmt::format("{}: checkpoint format version {}, written by {} lcmsph; this one reads "
+                                        "version {}: run the case again without --resume", file.string(),
+                                        read.version, read.version < kCheckpointFormatVersion ? "an older" : "a newer",
+                                        kCheckpointFormatVersion));
     notes.push_back(fmt::format("{}: {}; using the previous checkpoint", file.string(), read.problem));
   }
   return std::nullopt;

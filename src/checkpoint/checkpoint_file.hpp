@@ -1,7 +1,7 @@
 #pragma once
 // Checkpoint files and the directory that keeps them (OUT_DIR/checkpoints).
 // A file is: "LCMSPHCK", the format version, a byte-order mark, the payload's size and its CRC-32
-// (zlib), then the payload (a StateWriter's bytes). It is written atomically (temporary file, fsync,
+// (zlib), then the payload (a StateArchive's bytes). It is written atomically (temporary file, fsync,
 // rename, fsync of the directory), and a reader checks every one of those fields, so a file torn by
 // a kill or a power cut, or corrupted later, is never taken for a good one.
 #include <cstdint>
@@ -13,7 +13,9 @@
 
 namespace lcmsph {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 1;
+// 2: every class's state through one serialise function (common/state_stream.hpp), the loop's milestones
+// as plain pairs, trapped air and dry spots without per-entry arrays.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
 
 // Throws OutputError if it cannot be written.
 void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload);
@@ -21,6 +23,7 @@ void write_checkpoint_file(const std::filesystem::path& file, std::string_view p
 struct CheckpointRead {
   std::string payload;
   std::string problem;  // empty when the file is sound, else why it cannot be used
+  std::uint32_t version = kCheckpointFormatVersion;  // the format version its header gives
 };
 CheckpointRead read_checkpoint_file(const std::filesystem::path& file);
 
@@ -40,7 +43,8 @@ class CheckpointDirectory {
     std::string payload;
   };
   // The newest sound checkpoint; each newer one that is torn or corrupt adds a line to `notes`
-  // ("FILE: why; using the previous one"). None when there is no sound one.
+  // ("FILE: why; using the previous one"). None when there is no sound one. Throws CheckpointError,
+  // one line naming its version, at a checkpoint of another format version (another lcmsph's).
   std::optional<Found> newest_sound(std::vector<std::string>& notes) const;
 
   const std::filesystem::path& path() const { return directory_; }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/state_stream.hpp"
+
 namespace lcmsph {
 
 class PhaseTimes {
@@ -21,6 +23,14 @@ class PhaseTimes {
   }
   void add(std::size_t phase, double seconds) { totals_[phase].second += seconds; }
   const std::vector<std::pair<std::string, double>>& totals() const { return totals_; }
+  // The phases in the order they were first used, and their totals.
+  void serialise(StateArchive& a) {
+    a.section("phase_times");
+    a.each(totals_, [](StateArchive& archive, std::pair<std::string, double>& phase) {
+      archive.text(phase.first);
+      archive.value(phase.second);
+    }, 1000);
+  }
   nlohmann::json to_json() const {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& [name, seconds] : totals_) j[name] = seconds;

@@ -167,28 +167,14 @@ void DrySpotTracker::write_csv(const std::filesystem::path& file) const {
   write_file_atomically(file, text);
 }
 
-void DrySpotTracker::save_state(StateWriter& out) const {
-  out.section("dry_spots");
-  out.value<std::uint64_t>(spots_.size());
-  for (const Spot& s : spots_) {
-    out.values(std::vector<double>{s.formed, s.filled, s.centroid.x, s.centroid.y, s.area, s.max_area, s.pressure});
-    out.values(s.history);
-  }
-  out.values(spot_of_node_);
-}
-
-void DrySpotTracker::load_state(StateReader& in) {
-  in.section("dry_spots");
-  spots_.resize(in.value<std::uint64_t>());
-  for (Spot& s : spots_) {
-    std::vector<double> v;
-    in.values(v);
-    if (v.size() != 7) throw CheckpointError("checkpoint layout: a dry spot of another layout");
-    s.formed = v[0], s.filled = v[1], s.centroid = {v[2], v[3]}, s.area = v[4], s.max_area = v[5], s.pressure = v[6];
-    in.values(s.history);
-  }
-  in.values(spot_of_node_);
-  if (spot_of_node_.size() != nodes_.size()) throw CheckpointError("checkpoint layout: another cavity's node count");
+void DrySpotTracker::serialise(StateArchive& a) {
+  a.section("dry_spots");
+  a.each(spots_, [](StateArchive& archive, Spot& s) {
+    for (double* v : {&s.formed, &s.filled, &s.centroid.x, &s.centroid.y, &s.area, &s.max_area, &s.pressure})
+      archive.value(*v);
+    archive.values(s.history);
+  });
+  a.values(spot_of_node_, nodes_.size(), "another cavity's node count");
 }
 
 }  // namespace lcmsph

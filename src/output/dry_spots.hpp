@@ -42,8 +42,7 @@ class DrySpotTracker {
   // that the figures can draw each spot's outline.
   void write_csv(const std::filesystem::path& file) const;
 
-  void save_state(StateWriter& out) const;
-  void load_state(StateReader& in);
+  void serialise(StateArchive& a);
 
  private:
   struct Spot {

@@ -64,20 +64,11 @@ void FillTimeMap::write_csv(const std::filesystem::path& file) const {
   write_file_atomically(file, text);
 }
 
-void FillTimeMap::save_state(StateWriter& out) const {
-  out.section("fill_time_map");
-  out.values(fill_times_);
-  out.values(last_occupancy_);
-  out.value(last_time_);
-}
-
-void FillTimeMap::load_state(StateReader& in) {
-  in.section("fill_time_map");
-  in.values(fill_times_);
-  in.values(last_occupancy_);
-  in.value(last_time_);
-  if (fill_times_.size() != nodes_.size() || last_occupancy_.size() != nodes_.size())
-    throw CheckpointError("checkpoint layout: a fill-time map of another node count");
+void FillTimeMap::serialise(StateArchive& a) {
+  a.section("fill_time_map");
+  a.values(fill_times_, nodes_.size(), "a fill-time map of another node count");
+  a.values(last_occupancy_, nodes_.size(), "a fill-time map of another node count");
+  a.value(last_time_);
 }
 
 }  // namespace lcmsph

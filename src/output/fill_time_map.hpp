@@ -31,8 +31,7 @@ class FillTimeMap {
   void write_csv(const std::filesystem::path& file) const;
 
   // Checkpoints: the times found so far and the occupancy of the last update.
-  void save_state(StateWriter& out) const;
-  void load_state(StateReader& in);  // throws CheckpointError for another cavity's node count
+  void serialise(StateArchive& a);  // throws CheckpointError, reading, for another cavity's node count
 
  private:
   NodeGrid grid_;

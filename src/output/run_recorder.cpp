@@ -44,19 +44,17 @@ std::vector<double> timeseries_row(const FlowDiagnostics& d, double mean_fractio
   return row;
 }
 
-TimeseriesWriter open_series(const Case& c, const std::filesystem::path& dir, StateReader* resume) {
+TimeseriesWriter open_series(const Case& c, const std::filesystem::path& dir, bool resuming) {
   const std::filesystem::path csv = dir / "timeseries.csv";
-  if (resume == nullptr) return TimeseriesWriter(csv, timeseries_columns(c));
-  resume->section("recorder");
-  return TimeseriesWriter::resume(csv, timeseries_columns(c), resume->value<std::uint64_t>());
+  return resuming ? TimeseriesWriter::continued(csv, timeseries_columns(c)) : TimeseriesWriter(csv, timeseries_columns(c));
 }
 
 }  // namespace
 
-RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const RunView& run, StateReader* resume)
-    : case_(c), dir_(dir), series_(open_series(c, dir, resume)),
+RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const RunView& run, bool resuming)
+    : case_(c), dir_(dir), series_(open_series(c, dir, resuming)),
       fill_map_(run.mold(), make_lattice(run.mold(), run.model().spacing)),
-      sensors_(c.sensors, dir, run.model().spacing, resume != nullptr),
+      sensors_(c.sensors, dir, run.model().spacing, resuming),
       dry_spots_(run.mold(), fill_map_.nodes(), run.model().spacing,
                  3.14159265358979323846 * run.kernel_support() * run.kernel_support()) {
   if (c.output.snapshots) {
@@ -64,7 +62,6 @@ RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const 
     pvd_.emplace(dir / "particles.pvd");
   }
   max_gate_pressure_.assign(c.gates.size(), -1e300);
-  if (resume != nullptr) load_state(*resume);
 }
 
 void RunRecorder::sample(const RunView& run) {
@@ -114,49 +111,25 @@ RunSummary RunRecorder::summary(const RunView& run) const {
   return s;
 }
 
-void RunRecorder::save_state(StateWriter& out) {
-  series_.sync();
-  out.section("recorder");
-  out.value<std::uint64_t>(series_.bytes_written());
-  out.value(snapshots_);
-  out.value(max_density_variation_);
-  out.values(max_gate_pressure_);
-  out.value(particles_max_);
-  out.value(fraction_integral_);
-  out.value(integrated_time_);
-  out.value(leaked_reported_);
-  fill_map_.save_state(out);
-  out.value<std::uint64_t>(pvd_ ? pvd_->frames().size() : 0);
-  if (pvd_) {
-    for (const auto& [time, file] : pvd_->frames()) {
-      out.value(time);
-      out.text(file);
-    }
-  }
-  sensors_.save_state(out);  // nothing for a case without sensors
-  dry_spots_.save_state(out);
-}
-
-void RunRecorder::load_state(StateReader& in) {  // after open_series read the section and the length
-  in.value(snapshots_);
-  in.value(max_density_variation_);
-  in.values(max_gate_pressure_);
-  if (max_gate_pressure_.size() != case_.gates.size())
-    throw CheckpointError("checkpoint layout: another number of gates than this case's");
-  in.value(particles_max_);
-  in.value(fraction_integral_);
-  in.value(integrated_time_);
-  in.value(leaked_reported_);
-  fill_map_.load_state(in);
-  const auto frames = in.value<std::uint64_t>();
-  std::vector<std::pair<double, std::string>> list;
-  for (std::uint64_t k = 0; k < frames; ++k) {
-    const double time = in.value<double>();
-    list.emplace_back(time, in.text());
-  }
-  if (pvd_) pvd_->restore_frames(std::move(list));
-  sensors_.load_state(in);
-  dry_spots_.load_state(in);
+void RunRecorder::serialise(StateArchive& a) {
+  a.section("recorder");
+  series_.serialise(a);
+  a.value(snapshots_);
+  a.value(max_density_variation_);
+  a.values(max_gate_pressure_, case_.gates.size(), "another number of gates than this case's");
+  a.value(particles_max_);
+  a.value(fraction_integral_);
+  a.value(integrated_time_);
+  a.value(leaked_reported_);
+  fill_map_.serialise(a);
+  std::vector<std::pair<double, std::string>> frames = pvd_ ? pvd_->frames() : decltype(frames){};
+  a.each(frames, [](StateArchive& archive, std::pair<double, std::string>& frame) {
+    archive.value(frame.first);
+    archive.text(frame.second);
+  });
+  if (a.loading() && pvd_) pvd_->restore_frames(std::move(frames));
+  sensors_.serialise(a);
+  dry_spots_.serialise(a);
 }
 
 }  // namespace lcmsph

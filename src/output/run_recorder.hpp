@@ -21,9 +21,9 @@ namespace lcmsph {
 
 class RunRecorder {
  public:
-  // A new run (creates the files), or, with `resume`, one continued from a checkpoint's recorder
-  // state (reads it from `resume`; the time series is cut back to the checkpoint's rows).
-  RunRecorder(const Case& c, const std::filesystem::path& dir, const RunView& run, StateReader* resume = nullptr);
+  // A new run (creates the files), or, `resuming`, one that a checkpoint continues: serialise() then
+  // reads the recorder's state and cuts the time series back to the checkpoint's rows.
+  RunRecorder(const Case& c, const std::filesystem::path& dir, const RunView& run, bool resuming = false);
 
   // Called after every step: accumulates the time integral of the filled fraction for the next row.
   void integrate(double fraction, double dt) {
@@ -45,10 +45,11 @@ class RunRecorder {
   const SensorRecorder& sensors() const { return sensors_; }
   const DrySpotTracker& dry_spots() const { return dry_spots_; }
 
-  void save_state(StateWriter& out);  // syncs the time series first: the checkpoint records its length
+  // The observers' state for a checkpoint (the time series synced first: the checkpoint records its
+  // length).
+  void serialise(StateArchive& a);
 
  private:
-  void load_state(StateReader& in);
 
   const Case& case_;
   std::filesystem::path dir_;

@@ -22,7 +22,9 @@ SensorRecorder::SensorRecorder(const std::vector<SensorSpec>& sensors, const std
                                bool resuming)
     : sensors_(sensors), csv_path_(dir / "sensors.csv"), spacing_(spacing), first_wet_(sensors.size(), kNaN),
       last_pressure_(sensors.size(), kNaN) {
-  if (!sensors_.empty() && !resuming) csv_.emplace(csv_path_, sensor_columns(sensors_));
+  if (sensors_.empty()) return;
+  if (resuming) csv_.emplace(TimeseriesWriter::continued(csv_path_, sensor_columns(sensors_)));
+  else csv_.emplace(csv_path_, sensor_columns(sensors_));
 }
 
 void SensorRecorder::track(const RunView& run) {
@@ -91,24 +93,12 @@ nlohmann::json SensorRecorder::summary_json() const {
   return out;
 }
 
-void SensorRecorder::save_state(StateWriter& out) {
+void SensorRecorder::serialise(StateArchive& a) {
   if (!csv_) return;
-  csv_->sync();
-  out.section("sensors");
-  out.value<std::uint64_t>(csv_->bytes_written());
-  out.values(first_wet_);
-  out.values(last_pressure_);
-}
-
-void SensorRecorder::load_state(StateReader& in) {
-  if (sensors_.empty()) return;
-  in.section("sensors");
-  const auto bytes = in.value<std::uint64_t>();
-  csv_.emplace(TimeseriesWriter::resume(csv_path_, sensor_columns(sensors_), bytes));
-  in.values(first_wet_);
-  in.values(last_pressure_);
-  if (first_wet_.size() != sensors_.size() || last_pressure_.size() != sensors_.size())
-    throw CheckpointError("checkpoint layout: another number of sensors than this case's");
+  a.section("sensors");
+  csv_->serialise(a);
+  a.values(first_wet_, sensors_.size(), "another number of sensors than this case's");
+  a.values(last_pressure_, sensors_.size(), "another number of sensors than this case's");
 }
 
 }  // namespace lcmsph

@@ -20,7 +20,7 @@ namespace lcmsph {
 
 class SensorRecorder {
  public:
-  // Nothing is written for a case without sensors. `resuming`: sensors.csv is continued by load_state
+  // Nothing is written for a case without sensors. `resuming`: sensors.csv is continued by serialise
   // from a checkpoint instead of created.
   SensorRecorder(const std::vector<SensorSpec>& sensors, const std::filesystem::path& dir, double spacing, bool resuming);
 
@@ -32,8 +32,7 @@ class SensorRecorder {
   nlohmann::json summary_json() const;
   double first_wet(const std::string& name) const;  // NaN while dry or for an unknown name
 
-  void save_state(StateWriter& out);
-  void load_state(StateReader& in);
+  void serialise(StateArchive& a);  // nothing for a case without sensors
 
  private:
   double pressure_at(const RunView& run, Vec2 p) const;

@@ -9,6 +9,16 @@
 
 namespace lcmsph {
 
+std::string_view status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::filled: return "filled";
+    case RunStatus::end_time: return "end_time";
+    case RunStatus::diverged: return "diverged";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // "0.5", "0.9", "0.95", "0.99": the shortest decimal, so the keys read like the thresholds.
@@ -48,7 +58,7 @@ void merge_extra(nlohmann::json& document, const nlohmann::json& extra) {
 
 nlohmann::json summary_to_json(const RunSummary& summary) {
   nlohmann::json document = nlohmann::json::object();
-  document["status"] = summary.status;
+  document["status"] = status_name(summary.status);
   document["fill_time_s"] =
       summary.fill_time_s ? nlohmann::json(*summary.fill_time_s) : nlohmann::json(nullptr);
   document["time_to_fraction_s"] = milestones_to_json(summary.fill_milestones);

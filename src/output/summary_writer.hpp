@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -12,13 +13,18 @@
 
 namespace lcmsph {
 
+// How a run ended.
+enum class RunStatus { filled, end_time, diverged, interrupted };
+// "filled", "end_time", "diverged", "interrupted" (summary.json's status).
+std::string_view status_name(RunStatus status);
+
 struct GateSummary {
   std::string name;
   double max_pressure_Pa = 0.0;
 };
 
 struct RunSummary {
-  std::string status;                    // "filled", "end_time", "diverged", "interrupted"
+  RunStatus status = RunStatus::end_time;
   std::optional<double> fill_time_s;
   std::vector<std::pair<double, double>> fill_milestones;  // (threshold, time) for those reached,
                                                            // thresholds 0.5, 0.9, 0.95, 0.99

@@ -58,29 +58,45 @@ TimeseriesWriter::TimeseriesWriter(std::filesystem::path csv, std::vector<std::s
   write_line(header());
 }
 
+TimeseriesWriter TimeseriesWriter::continued(std::filesystem::path csv, std::vector<std::string> columns) {
+  return TimeseriesWriter(std::move(csv), std::move(columns), nullptr, 0);
+}
+
 TimeseriesWriter TimeseriesWriter::resume(std::filesystem::path csv, std::vector<std::string> columns,
                                           std::uint64_t bytes) {
-  TimeseriesWriter writer(std::move(csv), std::move(columns), nullptr, bytes);
-  const std::filesystem::path& partial = writer.partial_;
+  TimeseriesWriter writer = continued(std::move(csv), std::move(columns));
+  writer.continue_at(bytes);
+  return writer;
+}
+
+void TimeseriesWriter::serialise(StateArchive& a) {
+  if (!a.loading()) sync();
+  std::uint64_t bytes = bytes_;
+  a.value(bytes);
+  if (a.loading()) continue_at(bytes);
+}
+
+void TimeseriesWriter::continue_at(std::uint64_t bytes) {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+  bytes_ = bytes;
   std::error_code error;
   // Killed between ending the series and writing summary.json: the series is whole but the run is
   // not recorded as ended; take it back.
-  if (!std::filesystem::exists(partial) && std::filesystem::exists(writer.path_))
-    std::filesystem::rename(writer.path_, partial, error);
-  const std::uintmax_t size = std::filesystem::file_size(partial, error);
-  if (error) throw OutputError(fmt::format("cannot resume '{}': {}", partial.string(), error.message()));
+  if (!std::filesystem::exists(partial_) && std::filesystem::exists(path_)) std::filesystem::rename(path_, partial_, error);
+  const std::uintmax_t size = std::filesystem::file_size(partial_, error);
+  if (error) throw OutputError(fmt::format("cannot resume '{}': {}", partial_.string(), error.message()));
   if (size < bytes)
     throw OutputError(fmt::format("cannot resume '{}': it holds {} bytes, the checkpoint expects at least {}",
-                                  partial.string(), size, bytes));
-  if (::truncate(partial.c_str(), static_cast<off_t>(bytes)) != 0) fail("truncate", partial, errno);
-  writer.file_ = std::fopen(partial.c_str(), "r+b");
-  if (writer.file_ == nullptr) fail("open for writing", partial, errno);
-  const std::string expected = writer.header() + "\n";
+                                  partial_.string(), size, bytes));
+  if (::truncate(partial_.c_str(), static_cast<off_t>(bytes)) != 0) fail("truncate", partial_, errno);
+  file_ = std::fopen(partial_.c_str(), "r+b");
+  if (file_ == nullptr) fail("open for writing", partial_, errno);
+  const std::string expected = header() + "\n";
   std::string found(expected.size(), '\0');
-  if (std::fread(found.data(), 1, found.size(), writer.file_) != found.size() || found != expected)
-    throw OutputError(fmt::format("cannot resume '{}': its header is not this case's", partial.string()));
-  if (std::fseek(writer.file_, 0, SEEK_END) != 0) fail("seek in", partial, errno);
-  return writer;
+  if (std::fread(found.data(), 1, found.size(), file_) != found.size() || found != expected)
+    throw OutputError(fmt::format("cannot resume '{}': its header is not this case's", partial_.string()));
+  if (std::fseek(file_, 0, SEEK_END) != 0) fail("seek in", partial_, errno);
 }
 
 TimeseriesWriter::TimeseriesWriter(TimeseriesWriter&& other) noexcept

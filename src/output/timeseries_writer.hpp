@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/state_stream.hpp"
+
 namespace lcmsph {
 
 class TimeseriesWriter {
@@ -22,6 +24,11 @@ class TimeseriesWriter {
   // checkpoint; later ones are dropped) and appends after them. Throws OutputError if the file is
   // missing, shorter than `bytes` or has another header.
   static TimeseriesWriter resume(std::filesystem::path csv, std::vector<std::string> columns, std::uint64_t bytes);
+  // A series that a checkpoint will continue: nothing is opened until serialise() reads its length.
+  static TimeseriesWriter continued(std::filesystem::path csv, std::vector<std::string> columns);
+  // Checkpoints: the length of the rows so far (flushed to the disk first); read back, the file is cut
+  // to it and continued, as resume() does.
+  void serialise(StateArchive& a);
 
   TimeseriesWriter(TimeseriesWriter&& other) noexcept;
   TimeseriesWriter& operator=(TimeseriesWriter&&) = delete;
@@ -45,6 +52,7 @@ class TimeseriesWriter {
 
  private:
   TimeseriesWriter(std::filesystem::path csv, std::vector<std::string> columns, std::FILE* file, std::uint64_t bytes);
+  void continue_at(std::uint64_t bytes);
   void write_line(const std::string& line);
   std::string header() const;
 

@@ -307,39 +307,16 @@ nlohmann::json TrappedAir::summary_json() const {
   return out;
 }
 
-void TrappedAir::save_state(StateWriter& out) const {
-  out.section("trapped_air");
-  out.value<std::uint64_t>(bodies_.size());
-  for (const Body& b : bodies_)
-    out.values(std::vector<double>{b.formed, b.ended, b.content, b.volume, b.area, b.pressure, b.centroid.x, b.centroid.y,
-                                   b.front_length});
-  out.value<std::uint8_t>(started_ ? 1 : 0);
-  out.values(body_of_node_);
-  out.values(vented_air_);
-  out.values(wetted_);
-  out.values(node_pressure_);
-}
-
-void TrappedAir::load_state(StateReader& in) {
-  in.section("trapped_air");
-  bodies_.resize(in.value<std::uint64_t>());
-  for (Body& b : bodies_) {
-    std::vector<double> v;
-    in.values(v);
-    if (v.size() != 9) throw CheckpointError("checkpoint layout: trapped air of another layout");
-    b.formed = v[0], b.ended = v[1], b.content = v[2], b.volume = v[3], b.area = v[4], b.pressure = v[5];
-    b.centroid = {v[6], v[7]};
-    b.front_length = v[8];
-  }
+void TrappedAir::serialise(StateArchive& a) {
+  a.section("trapped_air");
+  a.values(bodies_);
   live_ = static_cast<std::size_t>(std::count_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return b.alive(); }));
-  started_ = in.value<std::uint8_t>() != 0;
+  a.value(started_);
   const std::size_t nodes = porosity_.size();
-  in.values(body_of_node_);
-  in.values(vented_air_);
-  in.values(wetted_);
-  in.values(node_pressure_);
-  if (body_of_node_.size() != nodes || vented_air_.size() != nodes || wetted_.size() != nodes || node_pressure_.size() != nodes)
-    throw CheckpointError("checkpoint layout: trapped air on another lattice");
+  a.values(body_of_node_, nodes, "trapped air on another lattice");
+  a.values(vented_air_, nodes, "trapped air on another lattice");
+  a.values(wetted_, nodes, "trapped air on another lattice");
+  a.values(node_pressure_, nodes, "trapped air on another lattice");
 }
 
 TrappedAir make_trapped_air(const AirSettings& settings, const AirLattice& air, const ParticlePreform& preform,

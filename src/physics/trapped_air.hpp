@@ -65,8 +65,7 @@ class TrappedAir {
   //   area it had at ambient pressure when trapped)}, ...]
   nlohmann::json summary_json() const;
 
-  void save_state(StateWriter& out) const;
-  void load_state(StateReader& in);
+  void serialise(StateArchive& a);
 
  private:
   long node_index(Vec2 x) const;

@@ -47,8 +47,7 @@ class DarcySolver final : public FillSolver {
   double output_pressure_datum() const override { return 0.0; }  // pressures are gauge (ambient = 0)
   nlohmann::json summary_json() const override;
   void set_gates(const std::vector<GateState>& states) override;
-  void save_state(StateWriter& out) const override;  // in darcy_solver_state.cpp
-  void load_state(StateReader& in) override;
+  void serialise(StateArchive& a) override;  // in darcy_solver_state.cpp
 
   const TrappedAir& trapped_air() const override { return trapped_air_; }
   const DarcyGates& gates() const { return gates_; }

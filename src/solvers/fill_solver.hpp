@@ -19,8 +19,7 @@
 
 namespace lcmsph {
 
-class StateWriter;
-class StateReader;
+class StateArchive;
 
 class FillSolver : public RunView {
  public:
@@ -40,11 +39,10 @@ class FillSolver : public RunView {
   virtual nlohmann::json summary_json() const = 0;
 
   // Checkpoints, and the last good state a diverged run goes back to: everything the coming steps
-  // depend on. load_state, on a solver built from the same
-  // case, makes it continue bit for bit as the one that saved it would have (solvers/*_state.cpp).
-  // load_state throws CheckpointError on a state of another layout or another case's sizes.
-  virtual void save_state(StateWriter& out) const = 0;
-  virtual void load_state(StateReader& in) = 0;
+  // depend on, written or read back (solvers/*_state.cpp). Read by a solver built from the same case,
+  // it continues bit for bit as the one that wrote it would have; a state of another layout or another
+  // case's sizes throws CheckpointError.
+  virtual void serialise(StateArchive& a) = 0;
 };
 
 // The resin's part of FlowDiagnostics, which both solvers share: particle count, volume, extent (the

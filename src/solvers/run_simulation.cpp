@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "checkpoint/checkpoint_file.hpp"
-#include "common/state_stream.hpp"
 #include "common/atomic_file.hpp"
+#include "common/state_stream.hpp"
 #include "output/geometry_json.hpp"
 #include "output/progress.hpp"
 #include "output/run_recorder.hpp"
@@ -23,54 +23,67 @@ constexpr double kMilestones[] = {0.5, 0.9, 0.95, 0.99};
 constexpr int kHealthCheckEvery = 20;  // steps between NaN / density checks (and good-state backups)
 constexpr std::string_view kPayloadTag = "lcmsph-run";
 
+struct FillMilestone {
+  double fraction = 0.0, time = 0.0;  // s: when the filled fraction first reached `fraction`
+};
+
+// Events at the first step at or past each multiple of an interval: output rows, snapshots,
+// checkpoints by simulated time. An interval of 0 is never due.
+struct Cadence {
+  double interval = 0.0;
+  long long next = 1;  // the multiple the next event waits for
+  bool due(double t) const { return interval > 0.0 && t >= next * interval - 1e-9 * interval; }
+  void pass(double t) {
+    if (interval > 0.0)
+      while (next * interval <= t + 1e-9 * interval) ++next;
+  }
+};
+
 // The loop's own state: what a checkpoint needs besides the solver's and the recorder's.
 struct LoopState {
-  std::vector<std::pair<double, double>> milestones;  // (fraction, time) reached
-  std::uint64_t next_milestone = 0;
-  long long next_output = 1, next_snapshot = 1, next_checkpoint = 1;
+  std::vector<FillMilestone> milestones;  // those reached, in the order of kMilestones
+  Cadence output, snapshot, checkpoint;
   double previous_fraction = 0.0;
   double particle_steps = 0.0;
   double wall_before = 0.0;  // wall time of the earlier parts of a resumed run
   int resumes = 0;
-  // The solver's whole state at the last health check that passed (FillSolver::save_state): a run
-  // that diverges goes back to it, counters and gates included.
+  // The solver's whole state at the last health check that passed: a run that diverges goes back
+  // to it, counters and gates included.
   std::string last_good;
 
-  void save(StateWriter& out) const {
-    out.section("loop");
-    out.value<std::uint64_t>(milestones.size());
-    for (const auto& [fraction, time] : milestones) {
-      out.value(fraction);
-      out.value(time);
-    }
-    for (long long v : {static_cast<long long>(next_milestone), next_output, next_snapshot, next_checkpoint,
-                        static_cast<long long>(resumes)})
-      out.value(v);
-    for (double v : {previous_fraction, particle_steps, wall_before}) out.value(v);
-    out.text(last_good);
-  }
-  void load(StateReader& in) {
-    in.section("loop");
-    const auto count = in.value<std::uint64_t>();
-    if (count > std::size(kMilestones)) throw CheckpointError("checkpoint layout: too many fill milestones");
-    milestones.resize(count);
-    for (auto& [fraction, time] : milestones) {
-      in.value(fraction);
-      in.value(time);
-    }
-    long long milestone = 0, resumed = 0;
-    for (long long* v : {&milestone, &next_output, &next_snapshot, &next_checkpoint, &resumed}) in.value(*v);
-    next_milestone = static_cast<std::uint64_t>(milestone);
-    resumes = static_cast<int>(resumed);
-    for (double* v : {&previous_fraction, &particle_steps, &wall_before}) in.value(*v);
-    last_good = in.text();
+  void serialise(StateArchive& a) {
+    a.section("loop");
+    a.values(milestones);
+    a.require(milestones.size() <= std::size(kMilestones), "too many fill milestones");
+    for (Cadence* c : {&output, &snapshot, &checkpoint}) a.value(c->next);
+    a.value(resumes);
+    for (double* v : {&previous_fraction, &particle_steps, &wall_before}) a.value(*v);
+    a.text(last_good);
   }
 };
 
-std::string state_of(const FillSolver& solver) {
-  StateWriter out;
-  solver.save_state(out);
-  return out.take();
+std::string state_of(FillSolver& solver) {
+  StateArchive out;
+  solver.serialise(out);
+  return out.release();
+}
+
+void restore_state(FillSolver& solver, const std::string& state) {
+  StateArchive in(state);
+  solver.serialise(in);
+}
+
+// A checkpoint's payload starts with the case as run and the thread count.
+void checkpoint_header(StateArchive& a, const Case& c) {
+  a.section(kPayloadTag);
+  std::string case_text = c.toml_text;
+  a.text(case_text);
+  if (a.loading() && case_text != c.toml_text) throw CheckpointError("the checkpoint is of another case than case.toml");
+  int threads = omp_get_max_threads();
+  a.value(threads);
+  if (threads != omp_get_max_threads())
+    fmt::print(stderr, "note: the checkpoint was written on {} thread(s), this run has {} (both solvers give the "
+               "same bits on 1 and 2 threads: tests/cli/test_determinism.cpp)\n", threads, omp_get_max_threads());
 }
 
 nlohmann::json derived_json(const FillSolver& solver, double wall_s, double particle_steps) {
@@ -87,198 +100,223 @@ nlohmann::json derived_json(const FillSolver& solver, double wall_s, double part
   };
 }
 
-// A checkpoint's payload starts with the case as run and the thread count.
-void write_checkpoint_header(StateWriter& out, const Case& c) {
-  out.section(kPayloadTag);
-  out.text(c.toml_text);
-  out.value<int>(omp_get_max_threads());
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void read_checkpoint_header(StateReader& in, const Case& c) {
-  in.section(kPayloadTag);
-  if (in.text() != c.toml_text) throw CheckpointError("the checkpoint is of another case than case.toml");
-  const int threads = in.value<int>();
-  if (threads != omp_get_max_threads())
-    fmt::print(stderr, "note: the checkpoint was written on {} thread(s), this run has {} (both solvers give the "
-               "same bits on 1 and 2 threads: tests/cli/test_determinism.cpp)\n", threads, omp_get_max_threads());
-}
+// One run: the solver stepped until the mold fills, the end time is reached, the state goes bad or a
+// signal arrives, with the observers fed and checkpoints written on their cadences.
+class RunLoop {
+ public:
+  RunLoop(const Case& c, const RunOptions& options)
+      : case_(c), options_(options), solver_owner_(make_fill_solver(c)), solver_(*solver_owner_),
+        recorder_(c, options.out_dir, solver_, options.resume_payload.has_value()),
+        checkpoints_(options.out_dir / "checkpoints"),
+        progress_(stderr, c.simulation.end_time, c.simulation.output_interval,
+                  options.show_progress && stream_is_terminal(stderr)) {
+    loop_.output.interval = c.simulation.output_interval;
+    loop_.snapshot.interval = c.output.snapshot_interval > 0 ? c.output.snapshot_interval : loop_.output.interval;
+    loop_.checkpoint.interval = c.output.checkpoint_interval;
+  }
 
-// summary.json's numbers; the caller adds the status, the message and the fill time.
-RunSummary final_summary(const RunRecorder& recorder, const FillSolver& solver, const LoopState& loop, double wall_s) {
-  RunSummary s = recorder.summary(solver);
-  s.wall_s = wall_s;
-  s.fill_milestones = loop.milestones;
-  s.extra = derived_json(solver, wall_s, loop.particle_steps);
-  s.extra.update(solver.summary_json());
-  s.extra["resumes"] = loop.resumes;
-  if (!recorder.sensors().empty()) s.extra["sensors"] = recorder.sensors().summary_json();
-  s.extra["dry_spots"] = recorder.dry_spots().summary_json();
-  if (solver.trapped_air().enabled()) s.extra["trapped_air"] = solver.trapped_air().summary_json();
-  return s;
-}
+  RunOutcome run() {
+    start();
+    std::optional<RunStatus> status;
+    while (!status) status = advance();
+    return finish(*status);
+  }
+
+ private:
+  // A resumed run reads the loop's, the recorder's and the solver's state; a new one records t = 0.
+  void start() {
+    if (options_.resume_payload) {
+      StateArchive in(*options_.resume_payload);
+      serialise(in);
+      if (!in.at_end()) throw CheckpointError("checkpoint layout: bytes left after the state");
+      ++loop_.resumes;
+      return;
+    }
+    loop_.previous_fraction = solver_.filled_fraction();
+    loop_.last_good = state_of(solver_);
+    recorder_.sample(solver_);
+    recorder_.snapshot(solver_);
+    recorder_.track_fill(solver_);
+  }
+
+  // The whole checkpoint: what the run was, then the loop, the observers and the solver.
+  void serialise(StateArchive& a) {
+    checkpoint_header(a, case_);
+    loop_.serialise(a);
+    recorder_.serialise(a);
+    solver_.serialise(a);
+  }
+
+  // One step and what follows it; the status once the run has ended.
+  std::optional<RunStatus> advance() {
+    loop_.particle_steps += static_cast<double>(solver_.particles().size());
+    apply_gate_schedule();
+    solver_.step();
+    recorder_.track_sensors(solver_);
+    const bool filled = track_fill_fraction();
+    if (solver_.steps() % kHealthCheckEvery == 0 && !passes_health_check()) return RunStatus::diverged;
+    const double t = solver_.time();
+    std::optional<RunStatus> status;
+    if (filled) status = RunStatus::filled;
+    else if (t >= case_.simulation.end_time - 1e-12 * case_.simulation.end_time) status = RunStatus::end_time;
+    const bool sampled = record_outputs(t, status.has_value());
+    const bool checkpoint_due = loop_.checkpoint.due(t) || (case_.output.checkpoint_wall_interval > 0.0 &&
+                                                            seconds_since(last_checkpoint_wall_) >=
+                                                                case_.output.checkpoint_wall_interval);
+    loop_.checkpoint.pass(t);
+    if (!status && options_.interrupt && options_.interrupt->load() != 0) return interrupt(sampled);
+    if (!status && checkpoint_due) write_checkpoint();
+    return status;
+  }
+
+  // Gates that open, close or ramp: their state for the coming step, from the time and the sensors.
+  void apply_gate_schedule() {
+    if (gates_are_constant(case_.gates)) return;
+    const SensorRecorder& sensors = recorder_.sensors();
+    auto first_wet = [&](const std::string& name) { return sensors.first_wet(name); };
+    std::vector<GateState> states;
+    for (const GateSpec& g : case_.gates) states.push_back(gate_state(g, solver_.time(), first_wet));
+    solver_.set_gates(states);
+  }
+
+  // The milestones the step crossed and the time the fill threshold was reached (linear within the
+  // step); whether the mold is filled.
+  bool track_fill_fraction() {
+    const double t = solver_.time(), dt = solver_.time_step();
+    const double fraction = solver_.filled_fraction(), before = loop_.previous_fraction;
+    recorder_.integrate(0.5 * (fraction + before), dt);
+    auto crossing_time = [&](double target) {
+      const double tau = (target - before) / std::max(fraction - before, 1e-300);
+      return t - dt * (1.0 - std::clamp(tau, 0.0, 1.0));
+    };
+    for (std::size_t next = loop_.milestones.size(); next < std::size(kMilestones) && fraction >= kMilestones[next];
+         ++next)
+      loop_.milestones.push_back({kMilestones[next], crossing_time(kMilestones[next])});
+    loop_.previous_fraction = fraction;
+    const bool filled = fraction >= case_.simulation.fill_threshold;
+    if (filled) fill_time_ = crossing_time(case_.simulation.fill_threshold);
+    return filled;
+  }
+
+  // A sound state is the new last good one; an unsound one is recorded (so the series and maxima show
+  // it) with the reason and what to change.
+  bool passes_health_check() {
+    const std::string problem = solver_.check_health(5.0 * case_.sph.max_density_variation);
+    if (!problem.empty()) {
+      message_ = solver_entry(case_.simulation.solver).divergence_advice(case_, solver_, problem);
+      recorder_.sample(solver_);
+      return false;
+    }
+    recorder_.track_fill(solver_);
+    loop_.last_good = state_of(solver_);
+    return true;
+  }
+
+  // The rows and snapshots due at t (all of them at the end of the run); whether a row was written.
+  bool record_outputs(double t, bool at_end) {
+    const bool sample = loop_.output.due(t) || at_end;
+    if (sample) {
+      recorder_.sample(solver_);
+      loop_.output.pass(t);
+      progress_.update(t, solver_.filled_fraction(), seconds_since(wall_start_));
+    }
+    snapshot_written_ = loop_.snapshot.due(t) || at_end;
+    if (snapshot_written_) {
+      recorder_.snapshot(solver_);
+      loop_.snapshot.pass(t);
+    }
+    return sample;
+  }
+
+  // The checkpoint holds the state after this step's regular outputs; the last row and snapshot are
+  // for the user's view only (a resume cuts the series back to the checkpoint's rows).
+  RunStatus interrupt(bool sampled) {
+    signal_ = options_.interrupt->load();
+    write_checkpoint();
+    if (!sampled) recorder_.sample(solver_);
+    if (!snapshot_written_) recorder_.snapshot(solver_);
+    return RunStatus::interrupted;
+  }
+
+  void write_checkpoint() {
+    StateArchive out;
+    const double wall_before = loop_.wall_before;
+    loop_.wall_before += seconds_since(wall_start_);  // what a resume adds its own wall time to
+    serialise(out);
+    loop_.wall_before = wall_before;
+    last_checkpoint_ = checkpoints_.write(solver_.steps(), out.bytes());
+    last_checkpoint_wall_ = std::chrono::steady_clock::now();
+  }
+
+  RunOutcome finish(RunStatus status) {
+    if (status == RunStatus::diverged) {
+      restore_state(solver_, loop_.last_good);
+      recorder_.snapshot(solver_.particles(), solver_.time(), solver_.output_pressure_datum(), "last_good");
+    } else if (status != RunStatus::interrupted) {
+      recorder_.track_fill(solver_);
+    }
+    // An interrupted run keeps timeseries.csv.partial for its resume; the others end their files.
+    if (status != RunStatus::interrupted) recorder_.finish();
+    RunOutcome outcome;
+    outcome.summary = summary(status, loop_.wall_before + seconds_since(wall_start_));
+    write_summary_json(options_.out_dir / "summary.json", outcome.summary);
+    const RunSummary& s = outcome.summary;
+    progress_.finish(fmt::format("{}: t = {:.4g} s, filled {:.2f} %, {} steps, {:.1f} s wall{}", status_name(status),
+                                 solver_.time(), 100.0 * solver_.filled_fraction(), solver_.steps(), s.wall_s,
+                                 s.message.empty() ? "" : " - " + s.message));
+    outcome.exit_code = status == RunStatus::diverged ? 3 : status == RunStatus::interrupted ? 128 + signal_ : 0;
+    return outcome;
+  }
+
+  // summary.json's numbers.
+  RunSummary summary(RunStatus status, double wall_s) const {
+    RunSummary s = recorder_.summary(solver_);
+    s.status = status;
+    s.fill_time_s = fill_time_;
+    s.message = message_;
+    s.wall_s = wall_s;
+    for (const FillMilestone& m : loop_.milestones) s.fill_milestones.emplace_back(m.fraction, m.time);
+    s.extra = derived_json(solver_, wall_s, loop_.particle_steps);
+    s.extra.update(solver_.summary_json());
+    s.extra["resumes"] = loop_.resumes;
+    if (!recorder_.sensors().empty()) s.extra["sensors"] = recorder_.sensors().summary_json();
+    s.extra["dry_spots"] = recorder_.dry_spots().summary_json();
+    if (solver_.trapped_air().enabled()) s.extra["trapped_air"] = solver_.trapped_air().summary_json();
+    if (status == RunStatus::interrupted) {
+      s.message = fmt::format("stopped by signal {}; continue with: lcmsph run --resume {}", signal_,
+                              options_.out_dir.string());
+      s.extra["checkpoint"] = std::filesystem::relative(last_checkpoint_, options_.out_dir).string();
+    }
+    return s;
+  }
+
+  const Case& case_;
+  const RunOptions& options_;
+  const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  std::unique_ptr<FillSolver> solver_owner_;
+  FillSolver& solver_;
+  RunRecorder recorder_;
+  const CheckpointDirectory checkpoints_;
+  ProgressReporter progress_;
+  LoopState loop_;
+  std::filesystem::path last_checkpoint_ = options_.resumed_from;
+  std::chrono::steady_clock::time_point last_checkpoint_wall_ = std::chrono::steady_clock::now();
+  std::optional<double> fill_time_;
+  std::string message_;
+  bool snapshot_written_ = false;  // by the last step
+  int signal_ = 0;
+};
 
 }  // namespace
 
 RunOutcome run_simulation(const Case& c, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  auto wall_elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
-  const std::filesystem::path& dir = options.out_dir;
-  write_file_atomically(dir / "case.toml", c.toml_text);
-  write_geometry_json(dir / "geometry.json", c);
-
-  const std::unique_ptr<FillSolver> solver_owner = make_fill_solver(c);
-  FillSolver& solver = *solver_owner;
-  LoopState loop;
-  std::optional<StateReader> resume;
-  if (options.resume_payload) {
-    resume.emplace(*options.resume_payload);
-    read_checkpoint_header(*resume, c);
-    loop.load(*resume);
-  }
-  RunRecorder recorder(c, dir, solver, resume ? &*resume : nullptr);
-  if (resume) {
-    solver.load_state(*resume);
-    if (!resume->at_end()) throw CheckpointError("checkpoint layout: bytes left after the state");
-    ++loop.resumes;
-  } else {
-    loop.previous_fraction = solver.filled_fraction();
-    loop.last_good = state_of(solver);
-    recorder.sample(solver);
-    recorder.snapshot(solver);
-    recorder.track_fill(solver);
-  }
-
-  const CheckpointDirectory checkpoints(dir / "checkpoints");
-  std::filesystem::path last_checkpoint = options.resumed_from;
-  auto last_checkpoint_wall = std::chrono::steady_clock::now();
-  auto write_checkpoint = [&] {
-    StateWriter out;
-    write_checkpoint_header(out, c);
-    const double wall_before = loop.wall_before;
-    loop.wall_before += wall_elapsed();  // what a resume adds its own wall time to
-    loop.save(out);
-    loop.wall_before = wall_before;
-    recorder.save_state(out);
-    solver.save_state(out);
-    last_checkpoint = checkpoints.write(solver.steps(), out.bytes());
-    last_checkpoint_wall = std::chrono::steady_clock::now();
-  };
-
-  ProgressReporter progress(stderr, c.simulation.end_time, c.simulation.output_interval,
-                            options.show_progress && stream_is_terminal(stderr));
-  const double output_interval = c.simulation.output_interval;
-  const double snapshot_interval = c.output.snapshot_interval > 0 ? c.output.snapshot_interval : output_interval;
-  const double checkpoint_interval = c.output.checkpoint_interval;
-  const double checkpoint_wall_interval = c.output.checkpoint_wall_interval;
-  const double density_limit = 5.0 * c.sph.max_density_variation;
-  auto due = [](double t, long long next, double interval) { return t >= next * interval - 1e-9 * interval; };
-  auto advance = [](double t, long long& next, double interval) {
-    while (next * interval <= t + 1e-9 * interval) ++next;
-  };
-
-  RunOutcome outcome;
-  RunSummary& s = outcome.summary;
-  std::optional<double> fill_time;
-  std::string status, message;
-  int signal_number = 0;
-  const bool scheduled_gates = !gates_are_constant(c.gates);
-  while (status.empty()) {
-    loop.particle_steps += static_cast<double>(solver.particles().size());
-    if (scheduled_gates) {
-      const SensorRecorder& sensors = recorder.sensors();
-      auto first_wet = [&](const std::string& name) { return sensors.first_wet(name); };
-      std::vector<GateState> states;
-      for (const GateSpec& g : c.gates) states.push_back(gate_state(g, solver.time(), first_wet));
-      solver.set_gates(states);
-    }
-    solver.step();
-    recorder.track_sensors(solver);
-    const double t = solver.time();
-    const double fraction = solver.filled_fraction();
-    recorder.integrate(0.5 * (fraction + loop.previous_fraction), solver.time_step());
-    // Times of crossing by linear interpolation within the step.
-    auto crossing_time = [&](double target) {
-      const double tau = (target - loop.previous_fraction) / std::max(fraction - loop.previous_fraction, 1e-300);
-      return t - solver.time_step() * (1.0 - std::clamp(tau, 0.0, 1.0));
-    };
-    while (loop.next_milestone < std::size(kMilestones) && fraction >= kMilestones[loop.next_milestone]) {
-      loop.milestones.emplace_back(kMilestones[loop.next_milestone], crossing_time(kMilestones[loop.next_milestone]));
-      ++loop.next_milestone;
-    }
-    const bool filled = fraction >= c.simulation.fill_threshold;
-    if (filled) fill_time = crossing_time(c.simulation.fill_threshold);
-    loop.previous_fraction = fraction;
-
-    if (solver.steps() % kHealthCheckEvery == 0) {
-      const std::string problem = solver.check_health(density_limit);
-      if (!problem.empty()) {
-        status = "diverged";
-        message = solver_entry(c.simulation.solver).divergence_advice(c, solver, problem);
-        recorder.sample(solver);  // the state that failed, so the series and maxima show it
-        break;
-      }
-      recorder.track_fill(solver);
-      loop.last_good = state_of(solver);
-    }
-    const bool at_end = t >= c.simulation.end_time - 1e-12 * c.simulation.end_time;
-    if (filled) status = "filled";
-    else if (at_end) status = "end_time";
-
-    const bool sample_now = due(t, loop.next_output, output_interval) || !status.empty();
-    if (sample_now) {
-      recorder.sample(solver);
-      advance(t, loop.next_output, output_interval);
-      progress.update(t, fraction, wall_elapsed());
-    }
-    const bool snapshot_now = due(t, loop.next_snapshot, snapshot_interval) || !status.empty();
-    if (snapshot_now) {
-      recorder.snapshot(solver);
-      advance(t, loop.next_snapshot, snapshot_interval);
-    }
-    const bool checkpoint_due =
-        (checkpoint_interval > 0.0 && due(t, loop.next_checkpoint, checkpoint_interval)) ||
-        (checkpoint_wall_interval > 0.0 &&
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall).count() >=
-             checkpoint_wall_interval);
-    if (checkpoint_interval > 0.0) advance(t, loop.next_checkpoint, checkpoint_interval);
-    if (status.empty() && options.interrupt && options.interrupt->load() != 0) {
-      // The checkpoint holds the state after this step's regular outputs; the last row and snapshot
-      // below are for the user's view only (a resume cuts the series back to the checkpoint's rows).
-      signal_number = options.interrupt->load();
-      write_checkpoint();
-      status = "interrupted";
-      if (!sample_now) recorder.sample(solver);
-      if (!snapshot_now) recorder.snapshot(solver);
-    } else if (status.empty() && checkpoint_due) {
-      write_checkpoint();
-    }
-  }
-
-  if (status == "diverged") {
-    StateReader good(loop.last_good);
-    solver.load_state(good);
-    recorder.snapshot(solver.particles(), solver.time(), solver.output_pressure_datum(), "last_good");
-  }
-  if (status != "diverged" && status != "interrupted") recorder.track_fill(solver);
-  // An interrupted run keeps timeseries.csv.partial for its resume; the others end their files.
-  if (status != "interrupted") recorder.finish();
-  const double wall_s = loop.wall_before + wall_elapsed();
-  s = final_summary(recorder, solver, loop, wall_s);
-  s.fill_time_s = fill_time;
-  s.status = status;
-  s.message = message;
-  if (status == "interrupted") {
-    s.message = fmt::format("stopped by signal {}; continue with: lcmsph run --resume {}", signal_number, dir.string());
-    s.extra["checkpoint"] = std::filesystem::relative(last_checkpoint, dir).string();
-  }
-  write_summary_json(dir / "summary.json", s);
-  progress.finish(fmt::format("{}: t = {:.4g} s, filled {:.2f} %, {} steps, {:.1f} s wall{}", status, solver.time(),
-                              100.0 * solver.filled_fraction(), solver.steps(), wall_s,
-                              s.message.empty() ? "" : " - " + s.message));
-  outcome.exit_code = status == "diverged" ? 3 : status == "interrupted" ? 128 + signal_number : 0;
-  return outcome;
+  write_file_atomically(options.out_dir / "case.toml", c.toml_text);
+  write_geometry_json(options.out_dir / "geometry.json", c);
+  return RunLoop(c, options).run();
 }
 
 }  // namespace lcmsph

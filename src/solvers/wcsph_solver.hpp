@@ -52,8 +52,7 @@ class WcsphSolver final : public FillSolver {
   // the steady state).
   void fill_cavity_with_resin();
 
-  void save_state(StateWriter& out) const override;  // in wcsph_solver_state.cpp
-  void load_state(StateReader& in) override;
+  void serialise(StateArchive& a) override;  // in wcsph_solver_state.cpp
 
  private:
   bool needs_air_lattice() const;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/state_stream.hpp"
+
 namespace lcmsph {
 
 enum class ParticleKind : std::uint8_t {
@@ -50,6 +52,18 @@ struct Particles {
     for (auto* v : {&x, &y, &vx, &vy, &rho, &p, &m}) apply(*v);
     apply(kind);
     apply(tag);
+  }
+
+  // Every array, in storage order (the order is part of the state: sums over neighbours run in it).
+  void serialise(StateArchive& a) {
+    a.section("particles");
+    for (auto* v : {&x, &y, &vx, &vy, &rho, &p, &m}) a.values(*v);
+    a.values(kind);
+    a.values(tag);
+    const std::size_t n = x.size();
+    bool same_length = kind.size() == n && tag.size() == n;
+    for (const auto* v : {&y, &vx, &vy, &rho, &p, &m}) same_length = same_length && v->size() == n;
+    a.require(same_length, "particle arrays of different lengths");
   }
 
   // Removes the particles whose flag is set, keeping the order of the others.

@@ -1,6 +1,7 @@
 // Checkpoint files (issue 5): a file that is torn, corrupted, of another format version or not a
 // checkpoint is refused with the reason; the directory keeps the newest two and, resuming, falls back
 // past a bad newest one to the previous one. The state stream refuses a layout it does not expect.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -12,7 +13,7 @@
 #include <vector>
 
 #include "checkpoint/checkpoint_file.hpp"
-#include "checkpoint/particles_state.hpp"
+#include "sph/particles.hpp"
 #include "common/state_stream.hpp"
 
 namespace {
@@ -41,11 +42,14 @@ class CheckpointTest : public ::testing::Test {
 };
 
 std::string sample_payload() {
-  StateWriter out;
+  StateArchive out;
   out.section("test");
-  out.value(3.25);
-  out.values(std::vector<int>{1, 2, 3});
-  out.text("gate");
+  double number = 3.25;
+  std::vector<int> list{1, 2, 3};
+  std::string name = "gate";
+  out.value(number);
+  out.values(list);
+  out.text(name);
   return out.bytes();
 }
 
@@ -111,26 +115,81 @@ TEST_F(CheckpointTest, DirectoryKeepsTheNewestTwoAndFallsBackPastABadOne) {
   EXPECT_EQ(notes.size(), 2u);
 }
 
-TEST_F(CheckpointTest, StateReaderRefusesAnotherLayoutAndRunningPastTheEnd) {
+TEST_F(CheckpointTest, DirectoryRefusesACheckpointOfAnotherFormatVersionInOneLine) {
+  const CheckpointDirectory checkpoints(dir_ / "checkpoints");
+  const fs::path file = checkpoints.write(10, sample_payload());
+  std::string older = bytes_of(file);
+  older[8] = static_cast<char>(kCheckpointFormatVersion - 1);  // the version follows the 8-byte magic
+  write_bytes(file, older);
+  std::vector<std::string> notes;
+  try {
+    checkpoints.newest_sound(notes);
+    FAIL() << "a checkpoint of format version " << kCheckpointFormatVersion - 1 << " was taken";
+  } catch (const CheckpointError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(fmt::format("checkpoint format version {}, written by an older lcmsph",
+                                       kCheckpointFormatVersion - 1)),
+              std::string::npos) << message;
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST_F(CheckpointTest, ArchiveRefusesAnotherLayoutAndRunningPastTheEnd) {
   const std::string payload = sample_payload();
-  StateReader wrong(payload);
+  StateArchive wrong(payload);
   EXPECT_THROW(wrong.section("other"), CheckpointError);
 
-  StateReader in(payload);
+  StateArchive in(payload);
+  EXPECT_TRUE(in.loading());
   in.section("test");
-  EXPECT_EQ(in.value<double>(), 3.25);
+  double number = 0.0;
   std::vector<int> values;
+  std::string name;
+  in.value(number);
   in.values(values);
+  in.text(name);
+  EXPECT_EQ(number, 3.25);
   EXPECT_EQ(values, (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(in.text(), "gate");
+  EXPECT_EQ(name, "gate");
   EXPECT_TRUE(in.at_end());
-  EXPECT_THROW(in.value<double>(), CheckpointError);
+  EXPECT_THROW(in.value(number), CheckpointError);
 
-  StateReader truncated(std::string_view(payload).substr(0, payload.size() - 2));
+  StateArchive truncated(std::string_view(payload).substr(0, payload.size() - 2));
   truncated.section("test");
-  truncated.value<double>();
+  truncated.value(number);
   truncated.values(values);
-  EXPECT_THROW(truncated.text(), CheckpointError);
+  EXPECT_THROW(truncated.text(name), CheckpointError);
+
+  StateArchive sized(payload);
+  sized.section("test");
+  sized.value(number);
+  EXPECT_THROW(sized.values(values, 4, "four values expected"), CheckpointError);
+}
+
+// One serialise function for both directions: what it writes, it reads back into the same places.
+TEST_F(CheckpointTest, ArchiveReadsBackWhatItWroteThroughTheSameFunction) {
+  struct Sample {
+    double a = 0.0;
+    std::vector<std::int32_t> list;
+    std::vector<std::vector<double>> nested;
+    void serialise(StateArchive& archive) {
+      archive.section("sample");
+      archive.value(a);
+      archive.values(list);
+      archive.each(nested, [](StateArchive& inner, std::vector<double>& v) { inner.values(v); });
+    }
+  };
+  Sample original{2.5, {4, -1}, {{1.0}, {}, {2.0, 3.0}}};
+  StateArchive out;
+  original.serialise(out);
+  Sample back;
+  StateArchive in(out.bytes());
+  back.serialise(in);
+  EXPECT_TRUE(in.at_end());
+  EXPECT_EQ(back.a, original.a);
+  EXPECT_EQ(back.list, original.list);
+  EXPECT_EQ(back.nested, original.nested);
 }
 
 TEST_F(CheckpointTest, ParticlesRoundTripInStorageOrder) {
@@ -138,11 +197,11 @@ TEST_F(CheckpointTest, ParticlesRoundTripInStorageOrder) {
   P.push_back(0.1, 0.2, 0.3, 0.4, 1000.0, 0.5, ParticleKind::resin, 3);
   P.push_back(1.1, 1.2, 1.3, 1.4, 1001.0, 1.5, ParticleKind::wall, -1);
   P.p = {12.5, -3.0};
-  StateWriter out;
-  save_particles(out, P);
+  StateArchive out;
+  P.serialise(out);
   Particles back;
-  StateReader in(out.bytes());
-  load_particles(in, back);
+  StateArchive in(out.bytes());
+  back.serialise(in);
   EXPECT_EQ(back.x, P.x);
   EXPECT_EQ(back.vy, P.vy);
   EXPECT_EQ(back.p, P.p);

@@ -370,7 +370,7 @@ TEST_F(TimeseriesWriterTest, RejectsNoColumnsAndUnwritablePaths) {
 
 TEST_F(SummaryWriterTest, WritesAllKeysAndMergesExtra) {
   RunSummary summary;
-  summary.status = "filled";
+  summary.status = RunStatus::filled;
   summary.fill_time_s = 12.5;
   summary.fill_milestones = {{0.5, 3.0}, {0.9, 9.0}, {0.95, 10.5}, {0.99, 12.5}};
   summary.steps = 123456;
@@ -410,7 +410,7 @@ TEST_F(SummaryWriterTest, WritesAllKeysAndMergesExtra) {
 
 TEST_F(SummaryWriterTest, AbsentFillTimeAndNaNBecomeNull) {
   RunSummary summary;
-  summary.status = "diverged";
+  summary.status = RunStatus::diverged;
   summary.fill_milestones = {{0.5, 3.0}};
   summary.max_density_variation = std::numeric_limits<double>::quiet_NaN();
   summary.message = "density variation above 10% at step 100";
@@ -426,7 +426,7 @@ TEST_F(SummaryWriterTest, AbsentFillTimeAndNaNBecomeNull) {
 
 TEST_F(SummaryWriterTest, RejectsExtraThatIsNotAnObjectOrShadowsAKey) {
   RunSummary summary;
-  summary.status = "end_time";
+  summary.status = RunStatus::end_time;
   summary.extra = nlohmann::json::array({1, 2});
   EXPECT_THROW(write_summary_json(dir_ / "a.json", summary), std::invalid_argument);
   summary.extra = {{"status", "filled"}};
