@@ -8,6 +8,9 @@ namespace lcmsph {
 
 namespace {
 
+constexpr double kUnmeasured = -1.0;       // a pressure gate's gradient before its first solve
+constexpr double kGradientRelaxation = 0.5;  // of the difference to the measured gradient, per step
+
 // Rings of a hole gate at radii r0 - (l + 1/2) dx that stay clear of the centre.
 int circle_layers(double radius, double dx, int layers) {
   const int fit = static_cast<int>(std::ceil(radius / dx - 0.75));
@@ -19,7 +22,8 @@ int circle_layers(double radius, double dx, int layers) {
 DarcyGates::DarcyGates(const std::vector<Opening>& gates, const std::vector<GateSpec>& specs,
                        const Lattice& lattice, int layers, const std::vector<GatePreform>& preform,
                        double capillary_pressure)
-    : gates_(gates), specs_(specs), preform_(preform), dx_(lattice.spacing) {
+    : gates_(gates), specs_(specs), preform_(preform), pressure_gradient_(gates.size(), kUnmeasured),
+      dx_(lattice.spacing) {
   for (const GateSpec& spec : specs_) state_.push_back({true, spec.drive == GateDrive::velocity ? spec.velocity : spec.pressure});
   for (std::size_t g = 0; g < gates_.size(); ++g) {
     const double porosity = preform_[g].porosity, mobility = preform_[g].mobility;
@@ -210,6 +214,31 @@ std::vector<double> DarcyGates::gate_flow_rates() const {
   std::vector<double> q(gates_.size(), 0.0);
   for (const GateColumn& c : columns_) q[c.gate] += c.flux;
   return q;
+}
+
+void DarcyGates::relax_pressure_gradients(double lowest_front_pressure) {
+  const std::vector<double> gate_flux = gate_flow_rates();
+  std::vector<double> gate_width(gates_.size(), 0.0);
+  for (const GateColumn& col : columns_) gate_width[col.gate] += col.width;
+  for (std::size_t k = 0; k < columns_.size(); ++k) {
+    if (!pressure_driven(k)) continue;
+    const std::size_t g = columns_[k].gate;
+    const double steepest = std::max(columns_[k].pressure - lowest_front_pressure, 0.0) / dx_;
+    const double measured = std::clamp(gate_flux[g] / gate_width[g] / preform_[g].mobility, 0.0, steepest);
+    double& gradient = pressure_gradient_[g];
+    if (gradient == kUnmeasured) gradient = measured;
+    else if (k == 0 || columns_[k - 1].gate != g) gradient += kGradientRelaxation * (measured - gradient);
+  }
+}
+
+double DarcyGates::normal_gradient(std::size_t column) const {
+  const GateColumn& col = columns_[column];
+  return pressure_driven(column) ? pressure_gradient_[col.gate] : col.flux / col.width / preform_[col.gate].mobility;
+}
+
+void DarcyGates::serialise(StateArchive& a) {
+  a.values(columns_, columns_.size(), "another number of gate columns than this case's");
+  a.values(pressure_gradient_, gates_.size(), "another number of gates than this case's");
 }
 
 }  // namespace lcmsph

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "boundary/gate_schedule.hpp"
+#include "common/state_stream.hpp"
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
@@ -100,6 +101,20 @@ class DarcyGates {
   void update_velocities();
   double max_velocity() const;
 
+  // Pressure gates continue the resin's field behind the line with the gate's mean gradient of the last
+  // solve: a column's own flux would feed back on itself (a column that took more would steepen its
+  // ghosts and take more still), the gate's mean only through the front's distance, weakly. The lag is
+  // a feedback too (more flux, steeper ghosts, more flux), so each step the gradient moves half-way to
+  // the one measured, never steeper than the drop to the lowest front pressure over one spacing (the
+  // front is never nearer).
+  void relax_pressure_gradients(double lowest_front_pressure);
+  // -dp/dn behind column k's gate line, Darcy's q / (k w) without gravity: the imposed flux's for a
+  // velocity gate, the relaxed mean's for a pressure gate.
+  double normal_gradient(std::size_t column) const;
+
+  // The columns (their pressures, fluxes, velocities) and the pressure gates' gradients.
+  void serialise(StateArchive& a);
+
  private:
   double buffer_area(std::size_t column, Vec2 x) const;  // the cell a buffer particle stands for
 
@@ -109,6 +124,8 @@ class DarcyGates {
   std::vector<int> layers_;  // per gate (a small hole holds fewer rings)
   std::vector<GatePreform> preform_;  // per gate
   std::vector<GateState> state_;      // per gate
+  std::vector<double> pressure_gradient_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m;
+                                           // kUnmeasured before its first solve
   double dx_;
 };
 

@@ -121,7 +121,7 @@ std::size_t append_surface_ghosts(Particles& P, const AirLattice& air, const Mol
             // A filler completes the medium: it carries the node's whole air volume.
             const bool filler = gap[static_cast<std::size_t>(node_index)] ||
                                 (air_volume < kEmpty * cell && !next_to_empty(air, gap, k, j));
-            mine.push_back({node_index, rest_density * (filler ? air_volume : weight * cell), filler ? kFillerTag : -1});
+            mine.push_back({node_index, rest_density * (filler ? air_volume : weight * cell), filler ? kFillerTag : kSurfaceGhostTag});
           } else {
             const int vent = mold.vent_region(node, 1e300);
             if (vent >= 0) mine.push_back({node_index, rest_density * cell, vent});

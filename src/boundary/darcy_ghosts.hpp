@@ -21,10 +21,11 @@
 
 namespace lcmsph {
 
+constexpr std::int32_t kSurfaceGhostTag = -1;  // tag of a ghost of the unwetted cavity (the front's air)
 constexpr std::int32_t kFillerTag = -2;  // tag of a filler node: a gap inside the resin, an unknown
 
 // Appends a ghost (kind air) at every lattice node within `radius` of a resin particle that holds
-// unwetted cavity (tag -1, or kFillerTag for a thin spot with no empty node next to it; volume = its
+// unwetted cavity (kSurfaceGhostTag, or kFillerTag for a thin spot with no empty node next to it; volume = its
 // air volume above a quarter, scaled to a full cell) or lies behind a vent (tag = vent index, volume dx^2). Returns how many. `stamp` is scratch (one byte per lattice node).
 std::size_t append_surface_ghosts(Particles& particles, const AirLattice& air, const Mold& mold, double radius,
                                   double rest_density, std::vector<std::uint8_t>& stamp);

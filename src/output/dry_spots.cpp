@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -31,113 +32,143 @@ DrySpotTracker::DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes,
   }
 }
 
+// What one update finds of the spots: their nodes now, which of them are still there, their area in
+// never-wetted nodes and the bodies of trapped air in them.
+struct DrySpotTracker::Seen {
+  std::vector<int> spot_of_node;        // -1 where no spot is
+  std::vector<char> present;            // per spot
+  std::vector<double> area;             // per spot, m^2
+  std::vector<std::set<int>> bodies;    // per spot: the trapped air's bodies in it
+  void add_spot() {
+    present.push_back(0);
+    area.push_back(0.0);
+    bodies.emplace_back();
+  }
+};
+
 void DrySpotTracker::update(const std::vector<double>& fill_times, double time, const TrappedAir& air) {
   const std::size_t n = nodes_.size();
+  Seen seen{std::vector<int>(n, -1), std::vector<char>(spots_.size(), 0), std::vector<double>(spots_.size(), 0.0),
+            std::vector<std::set<int>>(spots_.size())};
   std::vector<int> region(n, -1);
-  std::vector<int> next_spot_of_node(n, -1);
-  std::vector<char> spot_seen(spots_.size(), 0);
-  std::vector<double> area_now(spots_.size(), 0.0);
-  std::vector<std::map<int, char>> bodies_of(spots_.size());  // the trapped air's bodies in each spot
-  std::vector<int> stack;
   int regions = 0;
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (!std::isnan(fill_times[seed]) || region[seed] >= 0) continue;
-    // Flood the region of `seed`, noting whether it reaches a vent and which spots it overlaps.
-    std::vector<std::size_t> members;
     bool vented = false;
-    region[seed] = regions;
-    stack.assign(1, static_cast<int>(seed));
-    while (!stack.empty()) {
-      const auto k = static_cast<std::size_t>(stack.back());
-      stack.pop_back();
-      members.push_back(k);
-      vented = vented || at_vent_[k];
-      for (int d = 0; d < 4; ++d) {
-        const int m = neighbours_[4 * k + static_cast<std::size_t>(d)];
-        if (m < 0 || region[static_cast<std::size_t>(m)] >= 0 || !std::isnan(fill_times[static_cast<std::size_t>(m)])) continue;
-        region[static_cast<std::size_t>(m)] = regions;
-        stack.push_back(m);
-      }
-    }
-    ++regions;
+    const std::vector<std::size_t> members = flood_unwetted(seed, regions++, fill_times, region, vented);
     if (vented) continue;
-    // The spot it continues: the one most of its nodes belonged to. A spot that splits keeps all its
-    // parts (its area is theirs together). A region that continues none is a new dry spot if it is
-    // larger than a gap in the resin.
-    std::map<int, std::size_t> overlap;
-    for (std::size_t k : members)
-      if (spot_of_node_[k] >= 0) ++overlap[spot_of_node_[k]];
-    int id = -1;
-    std::size_t best = 0;
-    for (const auto& [spot, count] : overlap)
-      if (count > best) id = spot, best = count;
-    if (id < 0 && static_cast<double>(members.size()) * cell_ < min_area_) continue;
+    int id = spot_continued_by(members);
+    if (id < 0 && static_cast<double>(members.size()) * cell_ < min_area_) continue;  // a gap in the resin
     if (id < 0) {
-      id = static_cast<int>(spots_.size());
-      spots_.push_back(Spot{});
-      spots_.back().formed = time;
-      Vec2 sum{0.0, 0.0};
-      for (std::size_t k : members) sum = sum + nodes_[k];
-      spots_.back().centroid = (1.0 / static_cast<double>(members.size())) * sum;  // where it was trapped
-      spot_seen.push_back(0);
-      area_now.push_back(0.0);
-      bodies_of.emplace_back();
+      id = new_spot(members, time);
+      seen.add_spot();
     }
-    spot_seen[static_cast<std::size_t>(id)] = 1;
-    area_now[static_cast<std::size_t>(id)] += static_cast<double>(members.size()) * cell_;
+    const auto spot = static_cast<std::size_t>(id);
+    seen.present[spot] = 1;
+    seen.area[spot] += static_cast<double>(members.size()) * cell_;
     for (std::size_t k : members) {
-      next_spot_of_node[k] = id;
-      if (const int b = air.body_at(nodes_[k]); b >= 0) bodies_of[static_cast<std::size_t>(id)][b] = 1;
+      seen.spot_of_node[k] = id;
+      if (const int b = air.body_at(nodes_[k]); b >= 0) seen.bodies[spot].insert(b);
     }
   }
-  for (std::size_t id = 0; id < spots_.size(); ++id) {
-    if (!spot_seen[id]) continue;
-    Spot& s = spots_[id];
-    // With trapped air, the spot is its air: the bodies' area (the air lattice's, which follows the front
-    // both ways) and their pressure; the never-wetted nodes otherwise.
-    double area = area_now[id], pressure = 0.0;
-    if (!bodies_of[id].empty()) {
-      double body_area = 0.0, weighted = 0.0;
-      for (const auto& [b, one] : bodies_of[id]) {
-        const TrappedAir::Body& body = air.bodies()[static_cast<std::size_t>(b)];
-        body_area += body.area;
-        weighted += body.area * body.pressure;
-      }
-      if (body_area > 0.0) area = body_area, pressure = weighted / body_area;
-    }
-    if (s.history.empty() || area != s.area || pressure != s.pressure) {
-      s.history.insert(s.history.end(), {time, area, pressure});
-      if (s.history.size() > 3 * kMaxHistory) {  // keep every other sample and the last
-        std::vector<double> thinned;
-        for (std::size_t e = 0; e + 2 < s.history.size(); e += 6)
-          thinned.insert(thinned.end(), {s.history[e], s.history[e + 1], s.history[e + 2]});
-        thinned.insert(thinned.end(), {time, area, pressure});
-        s.history = std::move(thinned);
-      }
-    }
-    s.area = area;
-    s.pressure = pressure;
-    s.max_area = std::max(s.max_area, area);
-  }
-  // The outlines: the spot's air where the solver holds it, its never-wetted nodes otherwise.
-  std::map<int, int> spot_of_body;
   for (std::size_t id = 0; id < spots_.size(); ++id)
-    for (const auto& [b, one] : bodies_of[id]) spot_of_body[b] = static_cast<int>(id);
-  outline_of_node_.assign(n, -1);
-  for (std::size_t k = 0; k < n; ++k) {
-    const int b = air.body_at(nodes_[k]);
-    if (const auto found = spot_of_body.find(b); b >= 0 && found != spot_of_body.end()) outline_of_node_[k] = found->second;
-    else if (const int id = next_spot_of_node[k]; id >= 0 && bodies_of[static_cast<std::size_t>(id)].empty()) outline_of_node_[k] = id;
-  }
+    if (seen.present[id]) record_air(spots_[id], time, seen.area[id], seen.bodies[id], air);
+  outline(seen, air);
   // Spots with no region left are filled.
   for (std::size_t id = 0; id < spots_.size(); ++id) {
     Spot& s = spots_[id];
-    if (spot_seen[id] || s.filled >= 0.0) continue;
+    if (seen.present[id] || s.filled >= 0.0) continue;
     s.filled = time;
     s.area = s.pressure = 0.0;
     s.history.insert(s.history.end(), {time, 0.0, 0.0});
   }
-  spot_of_node_ = std::move(next_spot_of_node);
+  spot_of_node_ = std::move(seen.spot_of_node);
+}
+
+// The 4-connected region of never-wetted nodes round `seed`, numbered `number` in `region`; `vented`
+// when one of its nodes is next to a vent.
+std::vector<std::size_t> DrySpotTracker::flood_unwetted(std::size_t seed, int number, const std::vector<double>& fill_times,
+                                                        std::vector<int>& region, bool& vented) const {
+  std::vector<std::size_t> members;
+  std::vector<std::size_t> stack{seed};
+  region[seed] = number;
+  while (!stack.empty()) {
+    const std::size_t k = stack.back();
+    stack.pop_back();
+    members.push_back(k);
+    vented = vented || at_vent_[k];
+    for (int d = 0; d < 4; ++d) {
+      const int m = neighbours_[4 * k + static_cast<std::size_t>(d)];
+      if (m < 0 || region[static_cast<std::size_t>(m)] >= 0 || !std::isnan(fill_times[static_cast<std::size_t>(m)])) continue;
+      region[static_cast<std::size_t>(m)] = number;
+      stack.push_back(static_cast<std::size_t>(m));
+    }
+  }
+  return members;
+}
+
+// The spot a region continues: the one most of its nodes belonged to at the last update (a spot that
+// splits keeps all its parts: its area is theirs together); -1 for none.
+int DrySpotTracker::spot_continued_by(const std::vector<std::size_t>& members) const {
+  std::map<int, std::size_t> overlap;
+  for (std::size_t k : members)
+    if (spot_of_node_[k] >= 0) ++overlap[spot_of_node_[k]];
+  int id = -1;
+  std::size_t best = 0;
+  for (const auto& [spot, count] : overlap)
+    if (count > best) id = spot, best = count;
+  return id;
+}
+
+int DrySpotTracker::new_spot(const std::vector<std::size_t>& members, double time) {
+  Spot& s = spots_.emplace_back();
+  s.formed = time;
+  Vec2 sum{0.0, 0.0};
+  for (std::size_t k : members) sum = sum + nodes_[k];
+  s.centroid = (1.0 / static_cast<double>(members.size())) * sum;  // where it was trapped
+  return static_cast<int>(spots_.size() - 1);
+}
+
+// With trapped air, the spot is its air: the bodies' area (the air lattice's, which follows the front
+// both ways) and their pressure; the never-wetted nodes' area otherwise. A change goes into the
+// spot's history, thinned by halves beyond kMaxHistory samples.
+void DrySpotTracker::record_air(Spot& s, double time, double unwetted_area, const std::set<int>& bodies,
+                                const TrappedAir& air) {
+  double area = unwetted_area, pressure = 0.0;
+  double body_area = 0.0, weighted = 0.0;
+  for (int b : bodies) {
+    const TrappedAir::Body& body = air.bodies()[static_cast<std::size_t>(b)];
+    body_area += body.area;
+    weighted += body.area * body.pressure;
+  }
+  if (body_area > 0.0) area = body_area, pressure = weighted / body_area;
+  if (s.history.empty() || area != s.area || pressure != s.pressure) {
+    s.history.insert(s.history.end(), {time, area, pressure});
+    if (s.history.size() > 3 * kMaxHistory) {  // keep every other sample and the last
+      std::vector<double> thinned;
+      for (std::size_t e = 0; e + 2 < s.history.size(); e += 6)
+        thinned.insert(thinned.end(), {s.history[e], s.history[e + 1], s.history[e + 2]});
+      thinned.insert(thinned.end(), {time, area, pressure});
+      s.history = std::move(thinned);
+    }
+  }
+  s.area = area;
+  s.pressure = pressure;
+  s.max_area = std::max(s.max_area, area);
+}
+
+// The outlines: the spot's air where the solver holds it, its never-wetted nodes otherwise.
+void DrySpotTracker::outline(const Seen& seen, const TrappedAir& air) {
+  std::map<int, int> spot_of_body;
+  for (std::size_t id = 0; id < spots_.size(); ++id)
+    for (int b : seen.bodies[id]) spot_of_body[b] = static_cast<int>(id);
+  outline_of_node_.assign(nodes_.size(), -1);
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    const int b = air.body_at(nodes_[k]);
+    if (const auto found = spot_of_body.find(b); b >= 0 && found != spot_of_body.end()) outline_of_node_[k] = found->second;
+    else if (const int id = seen.spot_of_node[k]; id >= 0 && seen.bodies[static_cast<std::size_t>(id)].empty())
+      outline_of_node_[k] = id;
+  }
 }
 
 nlohmann::json DrySpotTracker::summary_json() const {

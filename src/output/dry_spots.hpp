@@ -10,6 +10,7 @@
 // tracker reads its pressure on the spot's nodes; where the case lets trapped air escape, the resin
 // fills a dry spot as if it were vented, and its area is where the air was trapped.
 #include <filesystem>
+#include <set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -52,6 +53,14 @@ class DrySpotTracker {
     double pressure = 0.0;               // Pa, gauge
     std::vector<double> history;         // t0, A0, p0, t1, A1, p1, ...
   };
+  struct Seen;
+  std::vector<std::size_t> flood_unwetted(std::size_t seed, int number, const std::vector<double>& fill_times,
+                                          std::vector<int>& region, bool& vented) const;
+  int spot_continued_by(const std::vector<std::size_t>& members) const;
+  int new_spot(const std::vector<std::size_t>& members, double time);
+  static void record_air(Spot& s, double time, double unwetted_area, const std::set<int>& bodies, const TrappedAir& air);
+  void outline(const Seen& seen, const TrappedAir& air);
+
   std::vector<Vec2> nodes_;
   std::vector<int> neighbours_;   // 4 per node, -1 where there is none
   std::vector<char> at_vent_;

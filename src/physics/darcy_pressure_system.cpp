@@ -119,88 +119,97 @@ void spacing_moments(const Particles& P, const NeighbourLists& lists, const Pair
 // of two listed particles is thus seen from both ends, with the same g (pair_conductances and the gate
 // cut are symmetric), which keeps the matrix symmetric; a listless end (a ghost) is a known value.
 // Rows are independent, so they are built in parallel.
-void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,
-                              const PressureRoles& roles, Vec2 rho_g, PressureMatrix& A, Eigen::VectorXd& b) {
-  const std::size_t n = P.size();
+namespace {
+
+// The particles tied to each unknown, by a counting sort: those of unknown u are
+// tied[start[u]] .. tied[start[u + 1] - 1], in storage order.
+struct TiedParticles {
+  std::vector<std::uint32_t> start, tied;
+};
+
+TiedParticles particles_of_unknowns(const PressureRoles& roles, std::size_t n) {
   const std::size_t m = roles.unknowns;
-  // Particles of each unknown (CSR by a counting sort).
-  std::vector<std::uint32_t> tied_start(m + 1, 0);
+  TiedParticles t{std::vector<std::uint32_t>(m + 1, 0), {}};
   for (std::size_t i = 0; i < n; ++i)
-    if (roles.unknown[i] >= 0) ++tied_start[static_cast<std::size_t>(roles.unknown[i]) + 1];
-  for (std::size_t u = 0; u < m; ++u) tied_start[u + 1] += tied_start[u];
-  std::vector<std::uint32_t> tied(tied_start[m]);
-  {
-    std::vector<std::uint32_t> fill(tied_start.begin(), tied_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      if (roles.unknown[i] >= 0) tied[fill[static_cast<std::size_t>(roles.unknown[i])]++] = static_cast<std::uint32_t>(i);
+    if (roles.unknown[i] >= 0) ++t.start[static_cast<std::size_t>(roles.unknown[i]) + 1];
+  for (std::size_t u = 0; u < m; ++u) t.start[u + 1] += t.start[u];
+  t.tied.resize(t.start[m]);
+  std::vector<std::uint32_t> fill(t.start.begin(), t.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (roles.unknown[i] >= 0) t.tied[fill[static_cast<std::size_t>(roles.unknown[i])]++] = static_cast<std::uint32_t>(i);
+  return t;
+}
+
+// Sorted column indices (CSR as Eigen keeps it): an insertion sort of a short row.
+void sort_row(int* col, double* val, int count) {
+  for (int e = 1; e < count; ++e) {
+    const int c = col[e];
+    const double v = val[e];
+    int f = e - 1;
+    for (; f >= 0 && col[f] > c; --f) {
+      col[f + 1] = col[f];
+      val[f + 1] = val[f];
+    }
+    col[f + 1] = c;
+    val[f + 1] = v;
   }
-  // Room per row: its particles' list lengths plus the diagonal.
-  std::vector<std::size_t> room(m + 1, 0);
-  for (std::size_t u = 0; u < m; ++u) {
-    std::size_t r = 1;
-    for (std::uint32_t t = tied_start[u]; t < tied_start[u + 1]; ++t) r += lists.count(tied[t]);
-    room[u + 1] = room[u] + r;
-  }
-  std::vector<int> columns(room[m]);
-  std::vector<double> values(room[m]);
-  std::vector<int> used(m, 0);
-  b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
-#pragma omp parallel
-  {
-    std::vector<int> slot(m, -1);  // where column uj sits in the row being built
-#pragma omp for schedule(static, 256)
-    for (std::size_t u = 0; u < m; ++u) {
-      int* col = columns.data() + room[u];
-      double* val = values.data() + room[u];
-      int count = 1;  // the diagonal first
-      col[0] = static_cast<int>(u);
-      val[0] = u < roles.storage.size() ? roles.storage[u] : 0.0;
-      double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
-      for (std::uint32_t t = tied_start[u]; t < tied_start[u + 1]; ++t) {
-        const std::uint32_t i = tied[t];
-        for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-          if (g[k] == 0.0) continue;
-          const std::uint32_t j = lists.indices[k];
-          const int uj = roles.unknown[j];
-          if (uj == static_cast<int>(u)) continue;  // two buffer particles of one column
-          const double gij = g[k];
-          // Energy 1/2 g (p_i - p_j - gamma)^2 with p = x_u + offset.
-          const double c = roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
-          val[0] += gij;
-          rhs -= gij * c;
-          if (uj < 0) continue;
-          int& at = slot[static_cast<std::size_t>(uj)];
-          if (at < 0) {
-            at = count++;
-            col[at] = uj;
-            val[at] = 0.0;
-          }
-          val[at] -= gij;
-        }
+}
+
+// What the rows are built from.
+struct RowSources {
+  const Particles& P;
+  const NeighbourLists& lists;
+  const std::vector<double>& g;
+  const PressureRoles& roles;
+  const TiedParticles& tied;
+  Vec2 rho_g;
+};
+
+// Unknown u's row into col / val (diagonal first, then its columns sorted) and its right-hand side;
+// returns the row's length. `slot`: where each column sits in the row being built (-1 elsewhere, as it
+// is left).
+int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs, std::vector<int>& slot) {
+  const auto& [P, lists, g, roles, t, rho_g] = from;
+  int count = 1;
+  col[0] = static_cast<int>(u);
+  val[0] = u < roles.storage.size() ? roles.storage[u] : 0.0;
+  rhs = u < roles.source.size() ? roles.source[u] : 0.0;
+  for (std::uint32_t s = t.start[u]; s < t.start[u + 1]; ++s) {
+    const std::uint32_t i = t.tied[s];
+    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+      if (g[k] == 0.0) continue;
+      const std::uint32_t j = lists.indices[k];
+      const int uj = roles.unknown[j];
+      if (uj == static_cast<int>(u)) continue;  // two buffer particles of one column
+      // Energy 1/2 g (p_i - p_j - gamma)^2 with p = x_u + offset.
+      const double c = roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
+      val[0] += g[k];
+      rhs -= g[k] * c;
+      if (uj < 0) continue;
+      int& at = slot[static_cast<std::size_t>(uj)];
+      if (at < 0) {
+        at = count++;
+        col[at] = uj;
+        val[at] = 0.0;
       }
-      for (int e = 1; e < count; ++e) slot[static_cast<std::size_t>(col[e])] = -1;
-      // An unknown with no pair (a column whose buffer touches nothing yet) keeps x = 0 by an identity
-      // row, so that the matrix stays definite.
-      if (count == 1 && val[0] == 0.0) {
-        val[0] = 1.0;
-        rhs = 0.0;
-      }
-      b[static_cast<Eigen::Index>(u)] = rhs;
-      // Sorted column indices (CSR as Eigen keeps it): insertion sort of a short row.
-      for (int e = 1; e < count; ++e) {
-        const int c = col[e];
-        const double v = val[e];
-        int f = e - 1;
-        for (; f >= 0 && col[f] > c; --f) {
-          col[f + 1] = col[f];
-          val[f + 1] = val[f];
-        }
-        col[f + 1] = c;
-        val[f + 1] = v;
-      }
-      used[u] = count;
+      val[at] -= g[k];
     }
   }
+  for (int e = 1; e < count; ++e) slot[static_cast<std::size_t>(col[e])] = -1;
+  // An unknown with no pair (a column whose buffer touches nothing yet) keeps x = 0 by an identity
+  // row, so that the matrix stays definite.
+  if (count == 1 && val[0] == 0.0) {
+    val[0] = 1.0;
+    rhs = 0.0;
+  }
+  sort_row(col, val, count);
+  return count;
+}
+
+// The rows, built in room of their largest size, packed into A.
+void pack_rows(const std::vector<int>& columns, const std::vector<double>& values, const std::vector<std::size_t>& room,
+               const std::vector<int>& used, PressureMatrix& A) {
+  const std::size_t m = used.size();
   A.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
   std::size_t nonzeros = 0;
   for (std::size_t u = 0; u < m; ++u) nonzeros += static_cast<std::size_t>(used[u]);
@@ -215,6 +224,35 @@ void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, c
     std::copy_n(columns.data() + room[u], used[u], inner + outer[u]);
     std::copy_n(values.data() + room[u], used[u], value + outer[u]);
   }
+}
+
+}  // namespace
+
+void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,
+                              const PressureRoles& roles, Vec2 rho_g, PressureMatrix& A, Eigen::VectorXd& b) {
+  const std::size_t m = roles.unknowns;
+  const TiedParticles tied = particles_of_unknowns(roles, P.size());
+  // Room per row: its particles' list lengths plus the diagonal.
+  std::vector<std::size_t> room(m + 1, 0);
+  for (std::size_t u = 0; u < m; ++u) {
+    std::size_t r = 1;
+    for (std::uint32_t t = tied.start[u]; t < tied.start[u + 1]; ++t) r += lists.count(tied.tied[t]);
+    room[u + 1] = room[u] + r;
+  }
+  std::vector<int> columns(room[m]);
+  std::vector<double> values(room[m]);
+  std::vector<int> used(m, 0);
+  b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
+  const RowSources sources{P, lists, g, roles, tied, rho_g};
+#pragma omp parallel
+  {
+    std::vector<int> slot(m, -1);
+#pragma omp for schedule(static, 256)
+    for (std::size_t u = 0; u < m; ++u)
+      used[u] = build_row(sources, u, columns.data() + room[u], values.data() + room[u], b[static_cast<Eigen::Index>(u)],
+                          slot);
+  }
+  pack_rows(columns, values, room, used, A);
 }
 
 std::vector<double> flux_from_kind(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,

@@ -34,7 +34,10 @@ double laplacian_normalisation(const Kernel& kernel, double spacing);
 // sum over the lattice of spacing dx of dx^2 W(r), the kernel sum of resin at rest on it.
 double lattice_kernel_sum(const Kernel& kernel, double spacing);
 
-// p_i = x[unknown[i]] + offset[i] when unknown[i] >= 0, else offset[i].
+// PressureRoles::unknown of a particle whose pressure is known (a ghost, a pressure gate's buffer).
+inline constexpr int kKnown = -1;
+
+// p_i = x[unknown[i]] + offset[i] when unknown[i] >= 0, else offset[i] (unknown[i] = kKnown).
 struct PressureRoles {
   std::vector<int> unknown;
   std::vector<double> offset;

@@ -23,19 +23,17 @@ void renormalised_density_gradient(const Particles& P, const NeighbourLists& lis
     F.density_gradient_x[i] = F.density_gradient_y[i] = F.full_support[i] = 0.0;
     if (P.kind[i] != ParticleKind::resin) continue;
     const double rho_i = intrinsic_density(P, F, i);
-    GradientMoment resin, all;
+    GradientMoment resin;  // the gradient from the resin alone, renormalised over it
     double gx = 0.0, gy = 0.0;
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists.indices[k];
-      const double v = F.volume[j];
-      const double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
-      all.add(v, dx, dy, K.grad_x[k], K.grad_y[k]);
-      if (P.kind[j] != ParticleKind::resin) continue;
-      const double drho = intrinsic_density(P, F, j) - rho_i;
-      resin.add(v, dx, dy, K.grad_x[k], K.grad_y[k]);
-      gx += v * drho * K.grad_x[k];
-      gy += v * drho * K.grad_y[k];
-    }
+    const GradientMoment all = support_moment(
+        P, lists, K, i, [&F](std::uint32_t j) { return F.volume[j]; },
+        [&](std::uint32_t j, double v, double dx, double dy, double grad_x, double grad_y) {
+          if (P.kind[j] != ParticleKind::resin) return;
+          const double drho = intrinsic_density(P, F, j) - rho_i;
+          resin.add(v, dx, dy, grad_x, grad_y);
+          gx += v * drho * grad_x;
+          gy += v * drho * grad_y;
+        });
     if (all.complete(lattice_moment)) F.full_support[i] = 1.0;
     if (!(std::abs(resin.det()) > 1e-12 * (resin.xx * resin.xx + resin.yy * resin.yy))) continue;  // a lone particle
     const Vec2 g = resin.solve_transposed(gx, gy);

@@ -47,11 +47,8 @@ void correct_pressure_gradient_by_moments(const Particles& P, const NeighbourLis
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
-    GradientMoment M;
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists.indices[k];
-      M.add(P.m[j] / P.rho[j], P.x[j] - P.x[i], P.y[j] - P.y[i], K.grad_x[k], K.grad_y[k]);
-    }
+    const GradientMoment M = support_moment(P, lists, K, i, [&P](std::uint32_t j) { return P.m[j] / P.rho[j]; },
+                                            [](std::uint32_t, double, double, double, double, double) {});
     if (M.complete(lattice_moment)) {  // a = M^-T a: the symmetric sum's error is along the gradient's direction
       const Vec2 a = M.solve_transposed(F.ax[i], F.ay[i]);
       F.ax[i] = a.x;
@@ -70,17 +67,15 @@ void add_consistent_pressure_gradient(const Particles& P, const NeighbourLists& 
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
-    GradientMoment M;
     double dx_sum = 0.0, dy_sum = 0.0, ox = 0.0, oy = 0.0;
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists.indices[k];
-      const double v = F.volume[j];
-      M.add(v, P.x[j] - P.x[i], P.y[j] - P.y[i], K.grad_x[k], K.grad_y[k]);
-      dx_sum += v * (P.p[j] - P.p[i]) * K.grad_x[k];
-      dy_sum += v * (P.p[j] - P.p[i]) * K.grad_y[k];
-      ox += v * K.grad_x[k];
-      oy += v * K.grad_y[k];
-    }
+    const GradientMoment M = support_moment(
+        P, lists, K, i, [&F](std::uint32_t j) { return F.volume[j]; },
+        [&](std::uint32_t j, double v, double, double, double grad_x, double grad_y) {
+          dx_sum += v * (P.p[j] - P.p[i]) * grad_x;
+          dy_sum += v * (P.p[j] - P.p[i]) * grad_y;
+          ox += v * grad_x;
+          oy += v * grad_y;
+        });
     if (M.complete(lattice_moment)) {  // M^T grad p = the difference sum
       const Vec2 g = M.solve_transposed(dx_sum, dy_sum);
       F.ax[i] -= (g.x + 2.0 * ordering_pressure * ox) / P.rho[i];

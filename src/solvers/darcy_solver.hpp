@@ -9,6 +9,7 @@
 // Units of the step: ghosts (boundary/darcy_ghosts), gate columns (boundary/darcy_gates), the pressure
 // system (physics/darcy_pressure_system), the velocity (physics/darcy_velocity), the linear solver
 // (solvers/linear_solver), particle shifting (physics/darcy_shifting).
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,7 +20,7 @@
 #include "boundary/vent_outflow.hpp"
 #include "physics/darcy_pressure_system.hpp"
 #include "physics/particle_preform.hpp"
-#include "solvers/fill_solver.hpp"
+#include "solvers/solver_core.hpp"
 #include "solvers/solver_registry.hpp"
 #include "solvers/linear_solver.hpp"
 #include "common/phase_timer.hpp"
@@ -29,36 +30,38 @@
 
 namespace lcmsph {
 
-class DarcySolver final : public FillSolver {
+class DarcySolver final : public SolverCore {
  public:
   explicit DarcySolver(const Case& c);
 
   void step() override;
   std::string check_health(double density_limit) const override;
 
-  double time() const override { return time_; }
-  long long steps() const override { return steps_; }
-  double time_step() const override { return dt_; }
-  const Particles& particles() const override { return particles_; }
-  const Mold& mold() const override { return mold_; }
-  const DerivedParameters& derived() const override { return derived_; }
   FlowDiagnostics diagnostics() const override;
-  double filled_fraction() const override;
   double output_pressure_datum() const override { return 0.0; }  // pressures are gauge (ambient = 0)
   nlohmann::json summary_json() const override;
   void set_gates(const std::vector<GateState>& states) override;
   void serialise(StateArchive& a) override;  // in darcy_solver_state.cpp
 
-  const TrappedAir& trapped_air() const override { return trapped_air_; }
   const DarcyGates& gates() const { return gates_; }
   const LinearSolveReport& last_solve() const { return last_solve_; }
 
  private:
+  void place_surface_ghosts();
+  void find_pairs();
+  double solve_velocities();
   // With the ghosts in place and the lists built; with_density_correction: the density correction's
   // potential too (same matrix), for correct_density after the move.
   void solve_pressure(bool with_density_correction);
   void compute_density_excess();
   void assign_roles();
+  std::vector<int> number_gate_columns(std::size_t& unknowns);
+  void set_buffer_role(std::size_t i, const std::vector<int>& column_unknown);
+  // The lowest p_c of any front (the bulk's, or the lowest region's with capillary "auto" in zones).
+  double lowest_front_pressure() const {
+    return region_front_pressure_.empty() ? capillary_pressure_
+                                     : *std::min_element(region_front_pressure_.begin(), region_front_pressure_.end());
+  }
   void sort_by_lattice_row();
   void correct_density();
   double next_time_step(double max_speed, double max_front_speed) const;
@@ -77,24 +80,17 @@ class DarcySolver final : public FillSolver {
   // region, rho0 eps / eps_bulk, so that m / rho stays the area of mold it fills.
   void refresh_preform();
 
-  Mold mold_;
-  DerivedParameters derived_;
-  Kernel kernel_;
-  ParticlePreform preform_;
   std::vector<Tensor2> region_directional_;  // per region: B of directional_mobility (anisotropic cases)
-  std::vector<DarcyGates::GatePreform> gate_preform_;
   DarcyGates gates_;
   AirLattice air_;
-  TrappedAir trapped_air_;
   std::vector<int> body_unknown_;  // per body of trapped air: its unknown this step, or -1
-  Particles particles_;        // walls, gate buffers and resin, sorted by lattice row every step
+  // (particles_: walls, gate buffers and resin, sorted by lattice row every step)
   NeighbourLists lists_;
   PairKernels pair_kernels_;
   ParticlePreformFields preform_fields_;
   std::vector<Tensor2> directional_;  // per particle B (empty when every region is isotropic)
   std::vector<Tensor2> shift_anisotropy_;  // per particle k / sqrt(det k) (empty when all are isotropic)
   std::vector<Tensor2> spacing_moment_;  // per particle (empty unless the porosity varies)
-  bool porosity_varies_ = false;
   bool scheduled_gates_ = false;  // some gate opens, closes or ramps (boundary/gate_schedule)
   std::vector<double> conductance_, volume_;
   PressureRoles roles_;
@@ -106,25 +102,17 @@ class DarcySolver final : public FillSolver {
   std::vector<std::uint8_t> stamp_, at_front_;
   std::vector<std::uint32_t> order_;  // scratch of sort_by_lattice_row
   std::vector<std::int64_t> order_key_;
-  std::vector<double> gate_slope_;  // per gate: -dp/dn behind a pressure gate (relaxed), Pa/m
-  OutflowTotals outflow_;
   PhaseTimes phase_times_;
   double kappa_ = 1.0;
   double wall_pull_ = 0.0;  // 1.02 x first_row_wall_pull: the shift's guard against sinking into walls
   double lattice_density_ = 1.0;  // sum over the lattice of dx^2 W: sigma of resin at rest
 
   double capillary_pressure_ = 0.0;
-  // Per region (the bulk, then each zone): p_c at a front there (capillary "auto" takes each region's
-  // K and eps); empty when it is the same everywhere.
-  std::vector<double> region_capillary_;
   double courant_ = 0.25, shifting_ = 0.0, end_time_ = 0.0;
   std::optional<double> max_time_step_;
-  double dt_ = 0.0, time_ = 0.0;
-  long long steps_ = 0, solves_ = 0, iterations_ = 0, density_iterations_ = 0;
+  long long solves_ = 0, iterations_ = 0, density_iterations_ = 0;
   bool first_solve_ = true;
   std::string failure_;
-  double injected_volume_ = 0.0;
-  double injected_mass_ = 0.0, initial_resin_mass_ = 0.0;  // kg per unit depth
 };
 
 // Its entry in the solver registry (darcy_solver_entry.cpp).

@@ -8,10 +8,9 @@ namespace lcmsph {
 void DarcySolver::serialise(StateArchive& a) {
   a.section("darcy");
   particles_.serialise(a);
-  a.values(gates_.columns(), gates_.columns().size(), "another number of gate columns than this case's");
-  a.values(gate_slope_);
-  a.value(outflow_);
-  for (double* v : {&dt_, &time_, &injected_volume_, &injected_mass_, &initial_resin_mass_}) a.value(*v);
+  gates_.serialise(a);
+  a.value(totals_);
+  for (double* v : {&dt_, &time_}) a.value(*v);
   for (long long* v : {&steps_, &solves_, &iterations_, &density_iterations_}) a.value(*v);
   a.value(first_solve_);
   a.text(failure_);

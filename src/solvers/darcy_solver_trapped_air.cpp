@@ -13,7 +13,7 @@ namespace lcmsph {
 
 bool DarcySolver::is_trapped_ghost(std::size_t i) const {
   const Particles& P = particles_;
-  return P.kind[i] == ParticleKind::air && P.tag[i] == -1 && trapped_air_.live_bodies() > 0 &&
+  return P.kind[i] == ParticleKind::air && P.tag[i] == kSurfaceGhostTag && trapped_air_.live_bodies() > 0 &&
          trapped_air_.body_at({P.x[i], P.y[i]}) >= 0;
 }
 

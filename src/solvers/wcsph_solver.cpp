@@ -28,17 +28,9 @@ constexpr long long kTrappedAirEvery = 100;  // steps between searches for trapp
 }  // namespace
 
 WcsphSolver::WcsphSolver(const Case& c)
-    : mold_(c.mold, c.gates, c.vents),
-      derived_(derive_parameters(c, mold_)),
-      kernel_(c.sph.kernel, derived_.model.smoothing_length, 2),
-      preform_(c.preform, c.zones, c.resin.viscosity),
-      porous_(!preform_.uniform() || preform_.anisotropic()) {
+    : SolverCore(c), porous_(!preform_.uniform() || preform_.anisotropic()) {
   trapped_air_wanted_ = c.air.models_trapped_air();
-  for (std::size_t r = 0; r < preform_.regions().size(); ++r)
-    zone_capillary_jump_.push_back(preform_capillary_pressure(c, preform_.map().properties(r)) - derived_.model.capillary_pressure);
-  if (std::all_of(zone_capillary_jump_.begin(), zone_capillary_jump_.end(), [](double j) { return j == 0.0; }))
-    zone_capillary_jump_.clear();
-  for (const ZoneSpec& z : c.zones) porosity_varies_ = porosity_varies_ || z.preform.porosity != c.preform.porosity;
+  for (double p : region_front_pressure_) zone_capillary_jump_.push_back(p - derived_.model.capillary_pressure);
   const ModelParameters& model = derived_.model;
   // Zoned porosity without a jump at the front: the consistent pressure gradient, which needs the
   // density diffusion (pressure_gradient.hpp). A CSF jump keeps the symmetric form, and so does the
@@ -65,7 +57,7 @@ WcsphSolver::WcsphSolver(const Case& c)
   wall_normals_ = wall_normals(mold_, walls);
   for (const Vec2& w : walls)
     particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * particle_volume_,
-                         ParticleKind::wall, -1);
+                         ParticleKind::wall, kWallTag);
   preform_.set_walls(particles_, mold_);
   if (!preform_.uniform()) smooth_preform_ = SmoothPreform(preform_.map(), preform_.regions(), kernel_, dx, mold_.lower(), mold_.upper());
   inflow_->seed(particles_, model.rest_density);
@@ -77,7 +69,7 @@ WcsphSolver::WcsphSolver(const Case& c)
       particles_.m[i] *= fields_.porosity_scale[i];
     }
   }
-  initial_resin_mass_ = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
+  totals_.initial_mass = resin_diagnostics(particles_, dx, model.rest_density, derived_.cavity_area).resin_mass;
   if (needs_air_lattice() || trapped_air_wanted_)
     air_ = make_air_lattice(mold_, lattice, static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
   trapped_air_ = make_trapped_air(c.air, air_, preform_, kernel_.support());
@@ -89,7 +81,7 @@ bool WcsphSolver::needs_air_lattice() const {
 
 void WcsphSolver::rebuild_neighbours() {
   Particles& P = particles_;
-  remove_leaked_resin(P, mold_, 0.25 * derived_.model.spacing, outflow_);
+  remove_leaked_resin(P, mold_, 0.25 * derived_.model.spacing, totals_.outflow);
   // The positions the lists are built from are part of a checkpoint: lists rebuilt from the current
   // ones would hold other pairs (the skin) in another order, and the sums would differ in the last bits.
   rebuild_x_ = P.x;
@@ -230,9 +222,8 @@ void WcsphSolver::step() {
 void WcsphSolver::handle_inflow_outflow() {
   const Conversion converted = inflow_->convert_and_refill(particles_, derived_.model.rest_density);
   if (converted.particles > 0) lists_stale_ = true;
-  injected_volume_ += converted.volume;
-  injected_mass_ += converted.mass;
-  if (remove_vented_resin(particles_, mold_.vents(), derived_.model.spacing, outflow_) > 0) lists_stale_ = true;
+  totals_.inject(converted.volume, converted.mass);
+  if (remove_vented_resin(particles_, mold_.vents(), derived_.model.spacing, totals_.outflow) > 0) lists_stale_ = true;
 }
 
 std::string WcsphSolver::check_health(double density_limit) const {
@@ -254,7 +245,7 @@ std::string WcsphSolver::check_health(double density_limit) const {
 
 FlowDiagnostics WcsphSolver::diagnostics() const {
   const Particles& P = particles_;
-  FlowDiagnostics d = resin_diagnostics(P, derived_.model.spacing, derived_.model.rest_density, derived_.cavity_area);
+  FlowDiagnostics d = resin_and_totals();
   if (porous_) {  // of the intrinsic density rho* / s
     const double rho0 = derived_.model.rest_density;
     d.max_density_variation = 0.0;
@@ -262,7 +253,6 @@ FlowDiagnostics WcsphSolver::diagnostics() const {
       if (P.kind[i] == ParticleKind::resin)
         d.max_density_variation = std::max(d.max_density_variation, std::abs(P.rho[i] / fields_.porosity_scale[i] - rho0) / rho0);
   }
-  d.time = time_;
   d.gate_pressures = inflow_->gate_pressures(P, kernel_, derived_.model, fields_.porous() ? &fields_ : nullptr);
   for (double& p : d.gate_pressures) p += derived_.model.pressure_datum;  // relative to ambient
   // The gate imposes the interstitial velocity U: the resin flow rate is eps U w.
@@ -272,26 +262,7 @@ FlowDiagnostics WcsphSolver::diagnostics() const {
     const double eps = porous_ ? preform_.regions()[preform_.region_at(inside)].porosity : derived_.model.porosity;
     d.gate_flow_rates.push_back(eps * b.velocity * b.opening.width);
   }
-  d.injected_volume = injected_volume_;
-  d.initial_resin_mass = initial_resin_mass_;
-  d.injected_mass = injected_mass_;
-  d.vented_mass = outflow_.vented_mass;
-  d.leaked_mass = outflow_.leaked_mass;
-  d.vented_volume = outflow_.vented_volume;
-  d.leaked_particles = outflow_.leaked_particles;
-  d.last_leak = outflow_.last_leak;
   return d;
-}
-
-double WcsphSolver::filled_fraction() const {
-  const Particles& P = particles_;
-  double volume = 0.0;
-  const std::size_t n = P.size();
-  // A sequential sum: a parallel reduction would add in an order that depends on the thread count,
-  // and the fill's end (and every output) would then too.
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.kind[i] == ParticleKind::resin) volume += P.m[i] / P.rho[i];
-  return volume / derived_.cavity_area;
 }
 
 void WcsphSolver::fill_cavity_with_resin() {
@@ -300,7 +271,7 @@ void WcsphSolver::fill_cavity_with_resin() {
     const double s = porous_ ? preform_.regions()[preform_.region_at(node)].porosity / preform_.bulk_porosity() : 1.0;
     particles_.push_back(node.x, node.y, 0.0, 0.0, s * rho0, s * rho0 * particle_volume_, ParticleKind::resin, 0);
   }
-  initial_resin_mass_ = resin_diagnostics(particles_, derived_.model.spacing, rho0, derived_.cavity_area).resin_mass;
+  totals_.initial_mass = resin_diagnostics(particles_, derived_.model.spacing, rho0, derived_.cavity_area).resin_mass;
   lists_stale_ = true;
 }
 

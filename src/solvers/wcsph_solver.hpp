@@ -17,7 +17,7 @@
 #include "physics/particle_preform.hpp"
 #include "physics/smooth_preform.hpp"
 #include "solvers/derived_parameters.hpp"
-#include "solvers/fill_solver.hpp"
+#include "solvers/solver_core.hpp"
 #include "solvers/solver_registry.hpp"
 #include "sph/kernel.hpp"
 #include "sph/neighbour_search.hpp"
@@ -26,7 +26,7 @@
 
 namespace lcmsph {
 
-class WcsphSolver final : public FillSolver {
+class WcsphSolver final : public SolverCore {
  public:
   explicit WcsphSolver(const Case& c);
 
@@ -34,18 +34,10 @@ class WcsphSolver final : public FillSolver {
   // NaN or a density variation beyond `limit`: returns the reason, empty when the state is sound.
   std::string check_health(double density_limit) const override;
 
-  double time() const override { return time_; }
-  long long steps() const override { return steps_; }
-  double time_step() const override { return dt_; }
-  const Particles& particles() const override { return particles_; }
-  const Mold& mold() const override { return mold_; }
-  const DerivedParameters& derived() const override { return derived_; }
   const GateInflow& gates() const { return *inflow_; }
   FlowDiagnostics diagnostics() const override;
-  double filled_fraction() const override;
   double output_pressure_datum() const override { return derived_.model.pressure_datum; }
   nlohmann::json summary_json() const override;
-  const TrappedAir& trapped_air() const override { return trapped_air_; }
   void set_gates(const std::vector<GateState>& states) override;
 
   // Puts resin at rest on every cavity lattice node (a mold already full: benchmarks, and tests of
@@ -64,40 +56,28 @@ class WcsphSolver final : public FillSolver {
   void refresh_preform();
   void handle_inflow_outflow();
 
-  Mold mold_;
-  DerivedParameters derived_;
-  Kernel kernel_;
-  ParticlePreform preform_;
   ParticlePreformFields preform_fields_;
   bool porous_ = false;  // zones or an anisotropic preform: per-particle preform in fields_
   SmoothPreform smooth_preform_;  // zoned preforms: the porosity and resistance the resin reads
-  bool porosity_varies_ = false;    // a zone's porosity differs from the bulk's
   double density_diffusion_ = 0.0;  // delta h c_s of the density diffusion (0: off)
   double ordering_pressure_ = 0.0;  // p_b of the consistent pressure gradient (zoned porosity)
   bool consistent_gradient_ = false;  // zoned porosity, no capillary jump at the front
   std::unique_ptr<GateInflow> inflow_;
   AirLattice air_;
-  TrappedAir trapped_air_;
-  bool trapped_air_wanted_ = false;
+  bool trapped_air_wanted_ = false;  // the case models trapped air (the air lattice is then needed)
   // Per region: its front's p_c less the bulk's (capillary "auto" in zones); empty when all are 0.
-  std::vector<double> zone_capillary_jump_;  // the case models trapped air (the air lattice is then needed)
-  Particles particles_;  // walls first (never moved or removed), then gate buffer and resin
+  std::vector<double> zone_capillary_jump_;
+  // (particles_: walls first, never moved or removed, then gate buffer and resin)
   std::vector<Vec2> wall_normals_;
   NeighbourLists lists_;
   PairKernels pair_kernels_;
   FlowFields fields_;
-  OutflowTotals outflow_;
   std::vector<double> x0_, y0_, vx0_, vy0_, rho0_;  // state at the start of the step
-  double dt_ = 0.0;
-  double time_ = 0.0;
-  long long steps_ = 0;
   double skin_ = 0.0;
   double shifting_coefficient_ = 0.0;  // A of particle_shifting.hpp; 0 switches shifting off
   std::vector<double> rebuild_x_, rebuild_y_;  // positions at the last rebuild of the lists
   double drift_since_rebuild_ = 0.0;  // upper bound of any particle's displacement since the lists were built
   bool lists_stale_ = true;
-  double injected_volume_ = 0.0;
-  double injected_mass_ = 0.0, initial_resin_mass_ = 0.0;  // kg per unit depth
   double particle_volume_ = 0.0;  // dx^2
 };
 

@@ -7,10 +7,9 @@ namespace lcmsph {
 void WcsphSolver::serialise(StateArchive& a) {
   a.section("wcsph");
   particles_.serialise(a);
-  for (double* v : {&dt_, &time_, &drift_since_rebuild_, &injected_volume_, &injected_mass_, &initial_resin_mass_})
-    a.value(*v);
+  for (double* v : {&dt_, &time_, &drift_since_rebuild_}) a.value(*v);
   a.value(steps_);
-  a.value(outflow_);
+  a.value(totals_);
   a.value(lists_stale_);
   // The neighbour lists are kept between rebuilds: loading, they are rebuilt from the positions they
   // were built from, so that they hold the same pairs in the same order.

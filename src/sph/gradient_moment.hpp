@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "common/vec2.hpp"
+#include "sph/neighbour_search.hpp"
+#include "sph/pair_kernels.hpp"
+#include "sph/particles.hpp"
 
 namespace lcmsph {
 
@@ -25,5 +28,21 @@ struct GradientMoment {
   // M^-T a
   Vec2 solve_transposed(double ax, double ay) const { return {(yy * ax - yx * ay) / det(), (-xy * ax + xx * ay) / det()}; }
 };
+
+// The gradient moment of particle i's whole list, with the volumes `volume(j)`; and, in the same pass,
+// `each_pair(j, V_j, dx, dy, grad_x, grad_y)` (dx, dy = x_j - x_i) for the sums a renormalised
+// gradient needs beside it (a difference sum, a moment over part of the list).
+template <class Volume, class EachPair>
+GradientMoment support_moment(const Particles& P, const NeighbourLists& lists, const PairKernels& K, std::size_t i,
+                              Volume&& volume, EachPair&& each_pair) {
+  GradientMoment M;
+  for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+    const std::uint32_t j = lists.indices[k];
+    const double v = volume(j), dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+    M.add(v, dx, dy, K.grad_x[k], K.grad_y[k]);
+    each_pair(j, v, dx, dy, K.grad_x[k], K.grad_y[k]);
+  }
+  return M;
+}
 
 }  // namespace lcmsph

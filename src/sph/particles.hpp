@@ -17,6 +17,8 @@ enum class ParticleKind : std::uint8_t {
               // carrying the pressure of the free surface continued beyond it (never seen outside step())
 };
 
+inline constexpr std::int32_t kWallTag = -1;  // the tag of every wall particle
+
 struct Particles {
   // state
   std::vector<double> x, y;    // position, m
@@ -25,7 +27,7 @@ struct Particles {
   std::vector<double> p;       // solver pressure, Pa: relative to ModelParameters::pressure_datum (eq. 13)
   std::vector<double> m;       // mass per unit depth, kg/m
   std::vector<ParticleKind> kind;
-  std::vector<std::int32_t> tag;  // inlet: gate index; wall: -1; resin: gate it came from
+  std::vector<std::int32_t> tag;  // inlet: gate (column) index; wall: kWallTag; resin: gate it came from
 
   std::size_t size() const { return x.size(); }
   bool empty() const { return x.empty(); }
