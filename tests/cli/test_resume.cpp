@@ -202,4 +202,30 @@ TEST(Resume, WcsphStripKilledAndResumedIsBitIdentical) {
               seen.sigints, seen.sigterms, seen.torn);
 }
 
+// A checkpoint of another format version (an older lcmsph's) is refused in one line that names its
+// version, with exit status 2, and nothing is continued.
+TEST(Resume, RefusesACheckpointOfAnOlderFormatInOneLine) {
+  TempDir tmp;
+  const fs::path out = tmp.path() / "run";
+  const auto first = run_lcmsph({"run", std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml", "--out",
+                                 out.string(), "--set", "simulation.end_time=0.2", "--set",
+                                 "output.checkpoint_interval=0.05", "--threads", "1"});
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::vector<fs::path> files = checkpoints(out);
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& file : files) {  // as an older lcmsph would have left them: format version 1
+    std::string bytes = read_text(file);
+    bytes[8] = 1;  // the version follows the 8-byte magic
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  }
+  fs::remove(out / "summary.json");  // an unfinished run, so that --resume looks at the checkpoints
+  const std::string series = read_text(out / "timeseries.csv");
+  const auto resumed = run_lcmsph({"run", "--resume", out.string()});
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
+  EXPECT_EQ(std::count(resumed.output.begin(), resumed.output.end(), '\n'), 1) << resumed.output;
+  EXPECT_NE(resumed.output.find("checkpoint format version 1, written by an older lcmsph"), std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(read_text(out / "timeseries.csv"), series) << "the refused resume changed the results";
+}
+
 }  // namespace

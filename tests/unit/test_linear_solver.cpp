@@ -219,6 +219,7 @@ TEST(LinearSolver, RepeatedAmgSolvesDoNotLeak) {
     solver->solve(p.A, p.b, x);
   }
   const long before = resident_bytes();
+  if (before == 0) GTEST_SKIP() << "no /proc/self/statm: resident memory cannot be measured here";
   for (int k = 0; k < 200; ++k) {
     x.resize(0);
     ASSERT_TRUE(solver->solve(p.A, p.b, x).converged);

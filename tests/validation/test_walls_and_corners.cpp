@@ -182,13 +182,11 @@ TEST(WallsAndCorners, SquareMoldFirstTenthOfASecondQuartic) { run_square_mold("q
 // corners. Wendland C2 (the validation examples' kernel) holds: no excursion beyond the walls.
 TEST(WallsAndCorners, SquareMoldUntilTheVentWendland) { run_square_mold("wendland_c2", 0.44); }
 
-// KNOWN FAILURE (library bug, reported; enable with --gtest_also_run_disabled_tests): with the quartic
-// kernel, at t = 0.280 s a resin particle near the top-left corner, at the ragged flow front and in
-// tension (p = -5 kPa), moves up into the top wall at 0.03 m/s (at (1.5, 10.0) mm, between the corner
-// and the gate) and is counted as leaked at t = 0.288 s; a second one follows. The wall particles
-// there take negative pressures from it (the extrapolation continues the resin's tension into the
-// wall), so the symmetric pressure term attracts instead of repelling: nothing keeps resin in tension
-// out of a wall.
+// The quartic kernel holds too. It once let resin through: at t = 0.280 s a particle near the top-left
+// corner, at the ragged front and in tension (p = -5 kPa), moved up into the top wall and was counted
+// as leaked at 0.288 s, because the wall particles took its tension (the extrapolation continued it into
+// the wall) and the symmetric pressure term then attracted. Walls only push now (resin-wall pressures
+// clipped at zero, physics/pressure_gradient.cpp), and this test keeps it so.
 TEST(WallsAndCorners, SquareMoldUntilTheVentQuartic) { run_square_mold("quartic", 0.44); }
 
 }  // namespace
