@@ -46,6 +46,27 @@ TEST(OutputDirectory, SameCaseIsRerunAnotherCaseIsRefusedUnlessOverwrite) {
   EXPECT_NE(read_text(out / "case.toml").find("0.2"), std::string::npos);
 }
 
+// sensors.csv, dry_spots.csv and geometry.json are lcmsph's own files too: a rerun of a case with
+// sensors into its own results is not refused as foreign, and --overwrite removes what the new case
+// does not write.
+TEST(OutputDirectory, SensorsAndGeometryFilesAreTheRunsOwn) {
+  TempDir tmp;
+  const fs::path with_sensor = tmp.path() / "case1_sensor.toml", out = tmp.path() / "run";
+  std::ofstream(with_sensor) << read_text(kCase) << "\n[[sensor]]\nname = \"mid\"\nat = [0.04, 0.02]\n";
+  const std::vector<std::string> run = {"run", with_sensor.string(), "--out", out.string(), "--set",
+                                        "simulation.end_time=0.2"};
+  ASSERT_EQ(run_lcmsph(run).exit_code, 0);
+  ASSERT_TRUE(fs::exists(out / "sensors.csv"));
+  ASSERT_TRUE(fs::exists(out / "geometry.json"));
+  const auto again = run_lcmsph(run);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+
+  const auto replaced = short_run(out, {"--overwrite"});
+  EXPECT_EQ(replaced.exit_code, 0) << replaced.output;
+  EXPECT_FALSE(fs::exists(out / "sensors.csv")) << "--overwrite left the old case's sensors.csv";
+  EXPECT_EQ(read_text(out / "geometry.json").find("\"mid\""), std::string::npos) << "geometry.json of the old case";
+}
+
 TEST(OutputDirectory, ForeignFilesAreRefusedAndKeptWithOverwrite) {
   TempDir tmp;
   const fs::path out = tmp.path() / "mine";
