@@ -9,7 +9,7 @@ namespace lcmsph {
 // flushes the directory. A crash, a kill or a full disk part-way leaves at worst a stray `.tmp`,
 // never a half-written .vtp/.pvd/.json/checkpoint that a reader takes as complete; rename() within
 // one directory replaces the old file in one step on POSIX.
-// Throws OutputError (output/output_error.hpp) naming the file and the system's reason.
+// Throws OutputError (common/output_error.hpp) naming the file and the system's reason.
 void write_file_atomically(const std::filesystem::path& file, std::string_view contents);
 
 // Flushes a directory's entries (a rename or a new file in it) to the disk. Throws OutputError.

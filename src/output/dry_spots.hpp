@@ -6,7 +6,7 @@
 // followed from update to update by the nodes it shares with its last regions; it may shrink or split
 // (its parts stay one dry spot), and it ends when its last node is wetted. Reported in summary.json
 // ("dry_spots"): when each formed, where (the centroid of its nodes then), its area and its air's
-// pressure over time and at the end. The air itself is the solver's (boundary/trapped_air.hpp): the
+// pressure over time and at the end. The air itself is the solver's (physics/trapped_air.hpp): the
 // tracker reads its pressure on the spot's nodes; where the case lets trapped air escape, the resin
 // fills a dry spot as if it were vented, and its area is where the air was trapped.
 #include <filesystem>

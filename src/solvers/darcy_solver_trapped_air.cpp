@@ -1,4 +1,4 @@
-// The Darcy solver's trapped air (boundary/trapped_air.hpp): each body of air enclosed by the resin is
+// The Darcy solver's trapped air (physics/trapped_air.hpp): each body of air enclosed by the resin is
 // one more unknown of the pressure solve, its pressure p. Its ghosts (the unwetted nodes round it within
 // a support of the resin) are tied to it, p_ghost = p + (the front's continuation, darcy_ghosts.hpp),
 // and its balance is the air's: the resin's flux into it, Q, shrinks its volume V by dt Q, and the

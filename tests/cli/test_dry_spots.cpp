@@ -1,5 +1,5 @@
 // Dry spots (issue 6): regions the resin has not reached that no longer touch a vent, in summary.json,
-// with their air's pressure (boundary/trapped_air.hpp). A well-vented mold (case 1: vents on three
+// with their air's pressure (physics/trapped_air.hpp). A well-vented mold (case 1: vents on three
 // sides) reports none; two fronts that close round the air after the only vent is covered report
 // exactly one, formed when the vent is covered, between the fronts; two fronts closing on the air of a
 // mold with no vent report one whose final area and pressure are the isothermal balance.

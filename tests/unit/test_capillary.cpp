@@ -1,5 +1,5 @@
 // The colour-function normal of eq. (19) (src/physics/capillary_csf.hpp) on a straight flow front held
-// by the air lattice (src/boundary/air_lattice.hpp), and the capillary pressure of eqs. (3)-(4).
+// by the air lattice (src/sph/air_lattice.hpp), and the capillary pressure of eqs. (3)-(4).
 #include <gtest/gtest.h>
 
 #include <cmath>
