@@ -286,24 +286,30 @@ class CaseGeometry:
 
 
 def geometry_from_json(data) -> CaseGeometry:
-    """The CaseGeometry of a parsed geometry.json. Checks the structure only (lcmsph has checked the
-    case); raises GeometryError where it is not the layout of version 1."""
+    """The CaseGeometry of a parsed geometry.json (lcmsph's own file, of a case it has checked).
+    Raises GeometryError, in one line, for another format or version or a file not laid out as
+    version 1 is."""
     if not isinstance(data, dict) or data.get("format") != GEOMETRY_FORMAT:
         raise GeometryError(f"not an {GEOMETRY_FORMAT} file (no \"format\": \"{GEOMETRY_FORMAT}\")")
     if data.get("version") != GEOMETRY_VERSION:
         raise GeometryError(f"version {data.get('version')!r}; this tool reads version "
                             f"{GEOMETRY_VERSION}")
-    bulk = _preform(_table(data, "preform", ""), "preform")
-    holes = _each(data, "holes", _hole)
-    mold = Mold(outline=_points(_key(data, "outline", ""), "outline", 3), holes=holes,
-                gates=_each(data, "gates", _gate, holes), vents=_each(data, "vents", _opening),
-                zones=_each(data, "zones", _zone, bulk), sensors=_each(data, "sensors", _sensor))
-    resin = _table(data, "resin", "")
-    return CaseGeometry(mold=mold, spacing=_number(data, "spacing_m", ""),
-                        fill_threshold=_number(data, "fill_threshold", ""),
-                        resin=Resin(_number(resin, "viscosity_Pa_s", "resin"),
-                                    _number(resin, "density_kg_m3", "resin")),
-                        preform=bulk)
+    try:
+        bulk = _preform(data["preform"])
+        holes = [_hole(h) for h in data["holes"]]
+        mold = Mold(outline=_points(data["outline"]), holes=holes,
+                    gates=[_gate(g, holes) for g in data["gates"]],
+                    vents=[Opening(v["name"], _points(v["from"]), _points(v["to"])) for v in data["vents"]],
+                    zones=[Zone(z["name"], _points(z["points"]), [_points(h) for h in z["holes"]],
+                                preform_label(_preform(z), bulk)) for z in data["zones"]],
+                    sensors=[Sensor(s["name"], _points(s["at"])) for s in data["sensors"]])
+        return CaseGeometry(mold=mold, spacing=float(data["spacing_m"]),
+                            fill_threshold=float(data["fill_threshold"]),
+                            resin=Resin(float(data["resin"]["viscosity_Pa_s"]),
+                                        float(data["resin"]["density_kg_m3"])),
+                            preform=bulk)
+    except (KeyError, IndexError, TypeError, ValueError) as e:
+        raise GeometryError(f"not laid out as version {GEOMETRY_VERSION} is ({type(e).__name__}: {e})") from None
 
 
 def preform_label(zone: Preform, bulk: Preform) -> str:
@@ -334,111 +340,27 @@ def _number_text(value: float) -> str:
     return text
 
 
-def _path(where: str, key: str) -> str:
-    """Where a value is in the file, e.g. gates[0].from ("" for the top level)."""
-    return f"{where}.{key}" if where else key
+def _points(value) -> np.ndarray:
+    """A point [x, y] or a list of points [[x, y], ...] as a float array."""
+    return np.asarray(value, dtype=float)
 
 
-def _key(table: dict, key: str, where: str):
-    if key not in table:
-        raise GeometryError(f"no \"{_path(where, key)}\"")
-    return table[key]
+def _preform(table: dict) -> Preform:
+    return Preform(*(float(table[key]) for key in
+                     ("porosity", "permeability_m2", "permeability_2_m2", "angle_deg", "forchheimer")))
 
 
-def _table(table: dict, key: str, where: str) -> dict:
-    value = _key(table, key, where)
-    if not isinstance(value, dict):
-        raise GeometryError(f"{_path(where, key)} is not an object")
-    return value
+def _hole(table: dict) -> Hole:
+    if table["kind"] == "circle":
+        return Hole(centre=_points(table["centre"]), radius=float(table["radius"]))
+    return Hole(points=_points(table["points"]))
 
 
-def _each(data: dict, key: str, build, *args) -> list:
-    """build(table, "key[k]", *args) for each object k of the list data[key] ([] without it)."""
-    tables = data.get(key, [])
-    if not isinstance(tables, list) or not all(isinstance(t, dict) for t in tables):
-        raise GeometryError(f"{key} is not a list of objects")
-    return [build(t, f"{key}[{k}]", *args) for k, t in enumerate(tables)]
-
-
-def _number(table: dict, key: str, where: str) -> float:
-    value = _key(table, key, where)
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise GeometryError(f"{_path(where, key)} is not a number")
-    return float(value)
-
-
-def _name(table: dict, where: str) -> str:
-    name = _key(table, "name", where)
-    if not isinstance(name, str):
-        raise GeometryError(f"{_path(where, 'name')} is not a string")
-    return name
-
-
-def _point(value, where: str) -> np.ndarray:
-    p = _array(value)
-    if p.shape != (2,):
-        raise GeometryError(f"{where} is not a point [x, y]")
-    return p
-
-
-def _points(value, where: str, minimum: int) -> np.ndarray:
-    p = _array(value)
-    if p.ndim != 2 or p.shape[1] != 2 or p.shape[0] < minimum:
-        raise GeometryError(f"{where} is not a list of at least {minimum} points [[x, y], ...]")
-    return p
-
-
-def _array(value) -> np.ndarray:
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        return np.zeros(0)
-
-
-def _preform(table: dict, where: str) -> Preform:
-    keys = ("porosity", "permeability_m2", "permeability_2_m2", "angle_deg", "forchheimer")
-    return Preform(*(_number(table, key, where) for key in keys))
-
-
-def _hole(table: dict, where: str) -> Hole:
-    kind = table.get("kind")
-    if kind == "circle":
-        return Hole(centre=_point(_key(table, "centre", where), f"{where}.centre"),
-                    radius=_number(table, "radius", where))
-    if kind == "polygon":
-        return Hole(points=_points(_key(table, "points", where), f"{where}.points", 3))
-    raise GeometryError(f"{where}.kind is {kind!r}, not \"polygon\" or \"circle\"")
-
-
-def _opening(table: dict, where: str, velocity: float | None = None) -> Opening:
-    return Opening(_name(table, where), _point(_key(table, "from", where), f"{where}.from"),
-                   _point(_key(table, "to", where), f"{where}.to"), velocity)
-
-
-def _gate(table: dict, where: str, holes: list[Hole]) -> Opening:
+def _gate(table: dict, holes: list[Hole]) -> Opening:
     """A gate: a segment of the outline, or (with "hole") the boundary of that circle hole. Its
     velocity is the constant infusion velocity (None for a pressure gate or a ramp)."""
-    velocity = table.get("velocity_m_s")
-    if velocity is not None:
-        velocity = _number(table, "velocity_m_s", where)
-    hole = table.get("hole")
-    if hole is None:
-        return _opening(table, where, velocity)
-    if isinstance(hole, bool) or not isinstance(hole, int) or not 0 <= hole < len(holes) \
-            or not holes[hole].is_circle:
-        raise GeometryError(f"{where}.hole is {hole!r}, not the index of a circle hole")
-    ring = holes[hole].boundary()
-    return Opening(_name(table, where), ring[0], ring[0], velocity, ring)
-
-
-def _sensor(table: dict, where: str) -> Sensor:
-    return Sensor(_name(table, where), _point(_key(table, "at", where), f"{where}.at"))
-
-
-def _zone(table: dict, where: str, bulk: Preform) -> Zone:
-    holes = _key(table, "holes", where)
-    if not isinstance(holes, list):
-        raise GeometryError(f"{where}.holes is not a list")
-    return Zone(_name(table, where), _points(_key(table, "points", where), f"{where}.points", 3),
-                [_points(h, f"{where}.holes[{k}]", 3) for k, h in enumerate(holes)],
-                preform_label(_preform(table, where), bulk))
+    velocity = None if table["velocity_m_s"] is None else float(table["velocity_m_s"])
+    if table["hole"] is None:
+        return Opening(table["name"], _points(table["from"]), _points(table["to"]), velocity)
+    ring = holes[table["hole"]].boundary()
+    return Opening(table["name"], ring[0], ring[0], velocity, ring)
