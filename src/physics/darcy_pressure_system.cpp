@@ -168,12 +168,13 @@ struct RowSources {
 // Unknown u's row into col / val (diagonal first, then its columns sorted) and its right-hand side;
 // returns the row's length. `slot`: where each column sits in the row being built (-1 elsewhere, as it
 // is left).
-int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs, std::vector<int>& slot) {
+int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs_out, std::vector<int>& slot) {
   const auto& [P, lists, g, roles, t, rho_g] = from;
   int count = 1;
   col[0] = static_cast<int>(u);
   val[0] = u < roles.storage.size() ? roles.storage[u] : 0.0;
-  rhs = u < roles.source.size() ? roles.source[u] : 0.0;
+  // A local sum: through rhs_out every store to val (a double, which may alias it) would reload it.
+  double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
   for (std::uint32_t s = t.start[u]; s < t.start[u + 1]; ++s) {
     const std::uint32_t i = t.tied[s];
     for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
@@ -181,10 +182,11 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
       const std::uint32_t j = lists.indices[k];
       const int uj = roles.unknown[j];
       if (uj == static_cast<int>(u)) continue;  // two buffer particles of one column
+      const double gij = g[k];
       // Energy 1/2 g (p_i - p_j - gamma)^2 with p = x_u + offset.
       const double c = roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
-      val[0] += g[k];
-      rhs -= g[k] * c;
+      val[0] += gij;
+      rhs -= gij * c;
       if (uj < 0) continue;
       int& at = slot[static_cast<std::size_t>(uj)];
       if (at < 0) {
@@ -192,7 +194,7 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
         col[at] = uj;
         val[at] = 0.0;
       }
-      val[at] -= g[k];
+      val[at] -= gij;
     }
   }
   for (int e = 1; e < count; ++e) slot[static_cast<std::size_t>(col[e])] = -1;
@@ -202,6 +204,7 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
     val[0] = 1.0;
     rhs = 0.0;
   }
+  rhs_out = rhs;
   sort_row(col, val, count);
   return count;
 }
