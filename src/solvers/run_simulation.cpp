@@ -175,7 +175,7 @@ class RunLoop {
 
   // Gates that open, close or ramp: their state for the coming step, from the time and the sensors.
   void apply_gate_schedule() {
-    if (gates_are_constant(case_.gates)) return;
+    if (constant_gates_) return;
     const SensorRecorder& sensors = recorder_.sensors();
     auto first_wet = [&](const std::string& name) { return sensors.first_wet(name); };
     std::vector<GateState> states;
@@ -222,7 +222,7 @@ class RunLoop {
     if (sample) {
       recorder_.sample(solver_);
       loop_.output.pass(t);
-      progress_.update(t, solver_.filled_fraction(), seconds_since(wall_start_));
+      progress_.update(t, loop_.previous_fraction, seconds_since(wall_start_));  // this step's fraction
     }
     snapshot_written_ = loop_.snapshot.due(t) || at_end;
     if (snapshot_written_) {
@@ -296,6 +296,7 @@ class RunLoop {
 
   const Case& case_;
   const RunOptions& options_;
+  const bool constant_gates_ = gates_are_constant(case_.gates);  // no gate opens, closes or ramps
   const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
   std::unique_ptr<FillSolver> solver_owner_;
   FillSolver& solver_;
