@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace lcmsph {
@@ -14,6 +15,11 @@ namespace {
 
 constexpr double redraw_period_s = 0.2;  // ~5 redraws a second: smooth, yet cheap on slow terminals
 constexpr int bar_width = 20;
+// The rates are taken between the latest update and the one this many updates before it (about this
+// many output intervals): recent enough to show the fill slowing or the vents draining near the end,
+// and to follow a run whose pace changes (the whole-run average does neither), yet over more than
+// one step's noise.
+constexpr std::size_t kRateWindow = 10;
 
 // "4.1 s", "30 s", "2m05s", "1h02m": short enough to keep the terminal line under 80 columns.
 std::string duration_text(double seconds) {
@@ -23,6 +29,15 @@ std::string duration_text(double seconds) {
   const auto whole = static_cast<long long>(std::llround(seconds));
   if (whole < 3600) return fmt::format("{}m{:02}s", whole / 60, whole % 60);
   return fmt::format("{}h{:02}m", whole / 3600, (whole % 3600) / 60);
+}
+
+// "+1.2%/s", "-0.4%/s", "+23%/s": the fill rate in per cent of the cavity per simulated second.
+std::string fill_rate_text(double fill_per_sim_s) {
+  const double percent = 100.0 * fill_per_sim_s;
+  if (!std::isfinite(percent)) return "--%/s";
+  if (std::abs(percent) < 10.0) return fmt::format("{:+.1f}%/s", percent);
+  if (std::abs(percent) < 1e4) return fmt::format("{:+.0f}%/s", percent);
+  return fmt::format("{:+.1e}%/s", percent);  // short runs of tiny molds
 }
 
 std::string bar_text(double fraction) {
@@ -50,20 +65,23 @@ ProgressReporter::ProgressReporter(std::FILE* stream, double end_time, double lo
 void ProgressReporter::update(double sim_time, double filled_fraction, double wall_elapsed_s) {
   if (finished_) return;
   const Sample sample{sim_time, filled_fraction, wall_elapsed_s};
+  const bool first = recent_.empty();
+  const bool due = is_terminal_ ? first || due_for_redraw(sample) : crossed_log_mark(sample);
+  recent_.push_back(sample);
+  if (recent_.size() > kRateWindow + 1) recent_.pop_front();
+  if (!due) return;
   if (is_terminal_) {
-    if (due_for_redraw(sample)) draw_terminal_line(sample);
-  } else if (crossed_log_mark(sample)) {
+    draw_terminal_line(sample);
+  } else {
     write_log_line(sample);
   }
-  latest_ = sample;
-  has_sample_ = true;
 }
 
 void ProgressReporter::finish(const std::string& status_line) {
   if (finished_) return;
   finished_ = true;
-  if (is_terminal_ && has_sample_) {
-    draw_terminal_line(latest_);  // the last throttled update may not be on screen
+  if (is_terminal_ && !recent_.empty()) {
+    draw_terminal_line(recent_.back());  // the last throttled update may not be on screen
     std::fputc('\n', stream_);
   }
   fmt::print(stream_, "{}\n", status_line);
@@ -71,7 +89,7 @@ void ProgressReporter::finish(const std::string& status_line) {
 }
 
 bool ProgressReporter::due_for_redraw(const Sample& sample) const {
-  return !has_sample_ || sample.wall_elapsed_s - last_draw_wall_s_ >= redraw_period_s;
+  return sample.wall_elapsed_s - last_draw_wall_s_ >= redraw_period_s;
 }
 
 bool ProgressReporter::crossed_log_mark(const Sample& sample) {
@@ -84,10 +102,11 @@ bool ProgressReporter::crossed_log_mark(const Sample& sample) {
 }
 
 void ProgressReporter::draw_terminal_line(const Sample& sample) {
+  const RecentRates rates = recent_rates();
   const std::string line = fmt::format(
-      "[{}] {}/{} s  {:5.1f}% filled  eta {}", bar_text(sample.sim_time / end_time_),
+      "[{}] {}/{} s {:5.1f}% filled {}  end_time in {}", bar_text(sample.sim_time / end_time_),
       time_text(sample.sim_time), time_text(end_time_), 100.0 * sample.filled_fraction,
-      eta_text(sample));
+      fill_rate_text(rates.fill_per_sim_s), end_time_eta_text(sample, rates));
   const std::size_t blank = drawn_width_ > line.size() ? drawn_width_ - line.size() : 0;
   fmt::print(stream_, "\r{}{}", line, std::string(blank, ' '));
   std::fflush(stream_);
@@ -96,18 +115,30 @@ void ProgressReporter::draw_terminal_line(const Sample& sample) {
 }
 
 void ProgressReporter::write_log_line(const Sample& sample) {
-  fmt::print(stream_, "t={} s  filled={:.1f}%  elapsed {}  eta {}\n", time_text(sample.sim_time),
-             100.0 * sample.filled_fraction, duration_text(sample.wall_elapsed_s),
-             eta_text(sample));
+  const RecentRates rates = recent_rates();
+  fmt::print(stream_, "t={} s  filled={:.1f}%  {}  elapsed {}  end_time in {}\n",
+             time_text(sample.sim_time), 100.0 * sample.filled_fraction,
+             fill_rate_text(rates.fill_per_sim_s), duration_text(sample.wall_elapsed_s),
+             end_time_eta_text(sample, rates));
   std::fflush(stream_);
 }
 
-// Remaining wall time if the simulated-time rate so far holds until end_time. (A run that fills
-// stops earlier, so this is an upper bound.)
-std::string ProgressReporter::eta_text(const Sample& sample) const {
-  if (!(sample.sim_time > 0.0) || !(sample.wall_elapsed_s > 0.0)) return "--";
+// Between the oldest and the latest sample kept (kRateWindow updates apart once the run is that far).
+ProgressReporter::RecentRates ProgressReporter::recent_rates() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (recent_.size() < 2) return {nan, nan};
+  const Sample& from = recent_.front();
+  const Sample& to = recent_.back();
+  const double sim_span = to.sim_time - from.sim_time;
+  if (!(sim_span > 0.0)) return {nan, nan};
+  return {(to.filled_fraction - from.filled_fraction) / sim_span,
+          (to.wall_elapsed_s - from.wall_elapsed_s) / sim_span};
+}
+
+// Wall time until sim_time reaches end_time at the recent pace.
+std::string ProgressReporter::end_time_eta_text(const Sample& sample, const RecentRates& rates) const {
   const double remaining_sim = std::max(0.0, end_time_ - sample.sim_time);
-  return duration_text(sample.wall_elapsed_s * remaining_sim / sample.sim_time);
+  return duration_text(rates.wall_per_sim_s * remaining_sim);
 }
 
 // Four decimals for runs of a second or so; more for short runs, so the time still moves visibly.

@@ -452,7 +452,8 @@ TEST(ProgressReporterTest, LogsOneLinePerIntervalWhenNotATerminal) {
 
   EXPECT_EQ(count_of(text, '\n'), 11u) << text;
   EXPECT_EQ(count_of(text, '\r'), 0u);
-  EXPECT_EQ(text.rfind("t=0.1000 s  filled=5.0%  elapsed 1.0 s  eta 9.0 s\n", 0), 0u) << text;
+  // Over t = 0 to 0.1: 5 % filled in 0.1 s (+50 %/s), 1 s of wall time for 0.1 s, 0.9 s to go.
+  EXPECT_EQ(text.rfind("t=0.1000 s  filled=5.0%  +50%/s  elapsed 1.0 s  end_time in 9.0 s\n", 0), 0u) << text;
   EXPECT_NE(text.find("t=1.0000 s  filled=50.0%"), std::string::npos);
   EXPECT_EQ(text.substr(text.size() - 21), "filled at t=1.0000 s\n");
 }
@@ -467,6 +468,66 @@ TEST(ProgressReporterTest, LogsOnceWhenSeveralIntervalsPassInOneUpdate) {
   const std::string text = read_stream(stream);
   std::fclose(stream);
   EXPECT_EQ(count_of(text, '\n'), 2u) << text;
+  // The first line has one sample, so no rate yet.
+  EXPECT_EQ(text.substr(0, text.find('\n')), "t=0.3500 s  filled=10.0%  --%/s  elapsed 1.0 s  end_time in --");
+}
+
+// The lines of a log written by `progress`, one string each.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// Case 1 by the Darcy solver near its end: the filled fraction rises and then falls as the vents drain
+// faster than the gate feeds. The line shows the recent rate, which turns negative; the whole run's average
+// (+10 %/s at the end) would not.
+TEST(ProgressReporterTest, TheFillRateIsRecentAndGoesNegativeWhileTheVentsDrain) {
+  std::FILE* stream = std::tmpfile();
+  ASSERT_NE(stream, nullptr);
+  ProgressReporter progress(stream, 8.0, 0.02, false);
+  for (int k = 0; k <= 200; ++k) {  // t = 0 to 4 s, every 0.02 s
+    const double filled = k <= 150 ? 0.003 * k : 0.45 - 0.001 * (k - 150);  // +15 %/s, then -5 %/s
+    progress.update(0.02 * k, filled, 0.01 * k);
+  }
+  const std::vector<std::string> lines = lines_of(read_stream(stream));
+  std::fclose(stream);
+  ASSERT_EQ(lines.size(), 200u);
+  EXPECT_NE(lines[99].find("t=2.0000 s  filled=30.0%  +15%/s  "), std::string::npos) << lines[99];
+  EXPECT_NE(lines[199].find("t=4.0000 s  filled=40.0%  -5.0%/s  "), std::string::npos) << lines[199];
+}
+
+// A run that slows down tenfold (the WCSPH step shrinking, say): the time to end_time follows the recent
+// pace, not the whole run's.
+TEST(ProgressReporterTest, TheTimeToEndTimeIsAtTheRecentWallPace) {
+  std::FILE* stream = std::tmpfile();
+  ASSERT_NE(stream, nullptr);
+  ProgressReporter progress(stream, 1.0, 0.1, false);
+  for (int k = 0; k <= 50; ++k) {  // t = 0 to 0.5 s: 10 wall s per simulated s, then 100 from t = 0.4 s
+    const double wall = k <= 40 ? 0.1 * k : 4.0 + 1.0 * (k - 40);
+    progress.update(0.01 * k, 0.2, wall);
+  }
+  const std::vector<std::string> lines = lines_of(read_stream(stream));
+  std::fclose(stream);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[3], "t=0.4000 s  filled=20.0%  +0.0%/s  elapsed 4.0 s  end_time in 6.0 s");
+  // 100 wall s per simulated s over the last 0.1 s, 0.5 s to go; the whole run's 28 s per s would say 14 s.
+  EXPECT_EQ(lines[4], "t=0.5000 s  filled=20.0%  +0.0%/s  elapsed 14 s  end_time in 50 s");
+}
+
+// The widest line of a usual run: a signed rate with a decimal and a five-character time to end_time.
+TEST(ProgressReporterTest, TheTerminalLineShowsTheFillRateAndFitsIn80Columns) {
+  std::FILE* stream = std::tmpfile();
+  ASSERT_NE(stream, nullptr);
+  ProgressReporter progress(stream, 8.0, 0.02, true);
+  for (int k = 0; k <= 100; ++k) progress.update(0.02 * k, 0.5 - 0.00024 * k, 1.25 * k);  // -1.2 %/s; 62.5 wall s/s
+  progress.finish("end_time reached");
+  const std::string text = read_stream(stream);
+  std::fclose(stream);
+  const std::string last = text.substr(text.rfind('\r') + 1, text.find('\n') - text.rfind('\r') - 1);
+  EXPECT_EQ(last, "[#####---------------] 2.0000/8.0000 s  47.6% filled -1.2%/s  end_time in 6m15s");
+  EXPECT_LT(last.size(), 80u);
 }
 
 TEST(ProgressReporterTest, RedrawsOneLineAtMostFiveTimesASecondOnATerminal) {
