@@ -92,6 +92,14 @@ std::vector<json> markers_named(const json& figure, const std::string& name) {
   return found;
 }
 
+// The legend entries of a manifest figure entry that name a dry spot, in legend order.
+std::vector<std::string> dry_spot_labels(const json& figure) {
+  std::vector<std::string> found;
+  for (const json& label : figure.at("legend"))
+    if (label.get<std::string>().find("dry spot") != std::string::npos) found.push_back(label.get<std::string>());
+  return found;
+}
+
 // The names <name> of the p_<name>_Pa columns of a CSV file (gates in timeseries.csv, sensors in sensors.csv),
 // in column order.
 std::vector<std::string> pressure_names(const Csv& csv) {
@@ -284,6 +292,7 @@ TEST_F(PlotCommand, TheFillTimeMapHasEveryNode) {
   expect_range(figure.at("fill_time_range_s"), finite_range(nodes, "fill_time_s"), 1.0, "fill time");
   EXPECT_TRUE(figure.at("dry_spots").at("outlined").empty());
   EXPECT_TRUE(figure.at("dry_spots").at("marked").empty());
+  EXPECT_TRUE(dry_spot_labels(figure).empty()) << "summary.json lists none\n" << figure.dump(2);
 }
 
 TEST_F(PlotCommand, TheSnapshotPanelsAreSnapshotsOfTheRun) {
@@ -393,6 +402,9 @@ TEST_F(TrappedAirPlot, TheDrySpotsAreOnTheMapAndOnTheSnapshots) {
       nodes.rows.begin(), nodes.rows.end(), [&](const std::vector<double>& row) { return !std::isfinite(row[t]); }));
   EXPECT_EQ(map.at("dry_nodes").get<std::size_t>(), dry);
   EXPECT_EQ(map.at("nodes").get<std::size_t>(), nodes.rows.size());
+  std::vector<std::string> labels = {"dry spot at the end (area, air pressure)"};
+  if (!filled.empty()) labels.push_back("dry spot filled before the end (where it was trapped)");
+  EXPECT_EQ(dry_spot_labels(map), labels) << map.dump(2);
 
   // On each snapshot, the spots there at its time: formed, and not yet filled.
   const json snapshots = figures_->figure("snapshots.png");

@@ -339,6 +339,7 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str],
                              else f"not wetted{end_text} (end of run)"))
     spot_handles, record["dry_spots"] = draw_dry_spots_on_map(ax, run, lm, notes)
     handles += spot_handles
+    record["legend"] = [h.get_label() for h in handles]
     # The legend goes below the axes, in a band the layout keeps free for it.
     ncol = legend_columns([h.get_label() for h in handles], width - 0.6)
     band = 0.25 * math.ceil(len(handles) / ncol) + 0.2  # inches

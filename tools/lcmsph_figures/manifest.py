@@ -16,6 +16,7 @@ A figure's entry holds what applies of:
                being y_scale times the column (null for a computed line)
     "markers": [{"name", "x", "y"}, ...]            points and vertical lines (y null) drawn
     "panels":  [{"time_s", "file", ...}, ...]       snapshot panels, file relative to the run
+    "legend":  [label, ...]                         the legend's entries (the fill-time map)
 and the figure's own numbers (the fill-time map's node counts, the compared fronts, ...).
 """
 
