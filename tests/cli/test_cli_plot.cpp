@@ -328,6 +328,35 @@ TEST_F(PlotCommand, ComparesRunsAndSaysWhatItDrew) {
   EXPECT_DOUBLE_EQ(fronts[0].at("t_star_s").get<double>(), fronts[1].at("t_star_s").get<double>());
 }
 
+// Darcy case 1 to its fill (99 %, about 4.3 s): the corners where the vents meet are still unwetted when it
+// stops, and no air is trapped there (summary.json lists no dry spot), so the fill-time map calls none a dry spot.
+class FilledRunPlot : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    figures_ = new RunFigures({std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml"});
+  }
+  static void TearDownTestSuite() {
+    delete figures_;
+    figures_ = nullptr;
+  }
+  void SetUp() override {
+    ASSERT_EQ(figures_->run_result.exit_code, 0) << figures_->run_result.output;
+    ASSERT_EQ(figures_->plot_result.exit_code, 0) << figures_->plot_result.output;
+  }
+  static RunFigures* figures_;
+};
+RunFigures* FilledRunPlot::figures_ = nullptr;
+
+TEST_F(FilledRunPlot, NodesNotWettedWithoutTrappedAirAreNotCalledADrySpot) {
+  const json summary = read_json(figures_->run() / "summary.json");
+  ASSERT_EQ(summary.at("status").get<std::string>(), "filled");
+  ASSERT_TRUE(summary.at("dry_spots").empty()) << summary.at("dry_spots").dump(2);
+  const json map = figures_->figure("fill_time_map.png");
+  ASSERT_GT(map.at("dry_nodes").get<std::size_t>(), 0u) << "the vent corners are not wetted at 99 %";
+  EXPECT_EQ(map.at("legend").back().get<std::string>(), "not wetted when the run stopped") << map.dump(2);
+  EXPECT_TRUE(dry_spot_labels(map).empty()) << map.dump(2);
+}
+
 // The plate closed all round, filled from both ends at 1 bar, to 1 s: the air in the middle is trapped in a
 // dry spot that lasts; a sensor near the left gate is wetted, one in the middle never.
 class TrappedAirPlot : public ::testing::Test {

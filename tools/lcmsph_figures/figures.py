@@ -334,8 +334,10 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str],
     n_dry = int((~wet).sum())
     end_text = f" by t = {fmt_time(run.final_time())} s"
     if n_dry:
+        # Not a dry spot: those are the air the solver found trapped (summary.json's dry_spots, drawn
+        # next). A filled run stops at its fill threshold with corners by the vents still unwetted.
         filled = run.summary.get("status") == "filled"
-        handles.append(Patch(color=DRY_COLOUR, label="never wetted (dry spot)" if filled
+        handles.append(Patch(color=DRY_COLOUR, label="not wetted when the run stopped" if filled
                              else f"not wetted{end_text} (end of run)"))
     spot_handles, record["dry_spots"] = draw_dry_spots_on_map(ax, run, lm, notes)
     handles += spot_handles
