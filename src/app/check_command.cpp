@@ -29,6 +29,27 @@ void print_gates(const Case& c) {
   }
 }
 
+// Each vent, and when it closes. Every vent closing while a velocity gate feeds on can seal the mold.
+void print_vents(const Case& c) {
+  bool all_close = !c.vents.empty();
+  for (const VentSpec& v : c.vents) {
+    const std::string closes = v.close_at ? fmt::format(", closes at t = {:.4g} s", *v.close_at)
+                               : v.close_when == kVentArrival ? std::string(", closes when resin reaches it")
+                               : !v.close_when.empty() ? fmt::format(", closes when sensor '{}' is wetted", v.close_when)
+                                                       : std::string();
+    fmt::print("  {:<19}on the outline (w = {:.4g} m){}\n", fmt::format("vent '{}'", v.name),
+               std::hypot(v.to.x - v.from.x, v.to.y - v.from.y), closes);
+    all_close = all_close && v.closes();
+  }
+  if (!all_close) return;
+  for (const GateSpec& g : c.gates)
+    if (g.drive == GateDrive::velocity && !g.close_at && g.close_when.empty()) {
+      fmt::print("  {:<19}every vent closes while gate '{}' feeds at a velocity: should the mold hold no air by "
+                 "then, the run ends with status \"sealed\"\n", "note", g.name);
+      return;
+    }
+}
+
 // The preform and each zone: porosity and permeability (principal values and angle when anisotropic).
 void print_preform(const Case& c) {
   const auto describe = [&c](const PreformProperties& p) {
@@ -67,6 +88,7 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
   fmt::print("case {}: valid\n", case_file);
   fmt::print("  solver             {}\n", solver.description);
   print_gates(*c);
+  print_vents(*c);
   print_preform(*c);
   fmt::print("  particles          {} wall, {} gate buffer, about {:.0f} resin when full ({} in all)\n", walls, inlet,
              resin_full, walls + inlet + static_cast<std::size_t>(resin_full));

@@ -12,7 +12,7 @@ ExtrapolatedState extrapolate_from_fluid(const Particles& P, const NeighbourList
   for (std::uint32_t k = lists.offsets[t]; k < lists.offsets[t + 1]; ++k) {
     const std::uint32_t f = lists.indices[k];
     const ParticleKind kind = P.kind[f];
-    if (kind == ParticleKind::wall || (kind == ParticleKind::inlet && !include_inlet)) continue;
+    if (kind == ParticleKind::wall || kind == ParticleKind::outlet || (kind == ParticleKind::inlet && !include_inlet)) continue;
     const double w = std::max(0.0, K.w[k]);
     if (w == 0.0) continue;
     const double rx = P.x[t] - P.x[f], ry = P.y[t] - P.y[f];

@@ -20,7 +20,8 @@ struct ExtrapolatedState {
   double weight = 0.0;        // sum of weights; 0 when no fluid is near
 };
 
-// `include_inlet`: take gate buffer particles as fluid too (walls next to a gate see them).
+// `include_inlet`: take gate buffer particles as fluid too (walls next to a gate see them). Vent buffer
+// particles are never taken: their pressure is the boundary value, not the resin's.
 // `porous`: fields with the per-particle porosity scale and resistance of a zoned preform (then
 // rho_f / s_f g - R_f v is the gradient), or nullptr (rho_f g - D v).
 ExtrapolatedState extrapolate_from_fluid(const Particles& particles, const NeighbourLists& lists,

@@ -127,7 +127,14 @@ struct GateSpec {
 struct VentSpec {
   std::string name;
   Vec2 from, to;
+  // When the vent is clamped shut (a closed vent is a wall from then on): at a time, or when resin
+  // reaches it (close_when = "arrival": the first resin through it) or a named [[sensor]]. Neither: open
+  // throughout.
+  std::optional<double> close_at = {};  // s
+  std::string close_when = {};          // "arrival" or a sensor's name
+  bool closes() const { return close_at.has_value() || !close_when.empty(); }
 };
+inline constexpr const char* kVentArrival = "arrival";  // close_when: when resin first leaves through it
 
 // A named point of the cavity (a pressure transducer or a dielectric flow sensor in the mold): the run
 // records when resin first reaches it and its pressure over time (sensors.csv, summary.json).

@@ -73,6 +73,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.vents = std::move(openings.vents);
   result.sensors = case_detail::read_sensors(root);
   case_detail::check_gate_sensors(root, result.gates, result.sensors);
+  case_detail::check_vent_sensors(root, result.vents, result.sensors);
   result.output = case_detail::read_output(root.table("output"));
   return result;
 }

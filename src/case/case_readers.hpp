@@ -50,6 +50,8 @@ Openings read_openings(const TableReader& root, const std::vector<NamedHole>& ho
 std::vector<SensorSpec> read_sensors(const TableReader& root);
 // Every open_when / close_when of a gate names a [[sensor]].
 void check_gate_sensors(const TableReader& root, const std::vector<GateSpec>& gates, const std::vector<SensorSpec>& sensors);
+// Every close_when of a vent is "arrival" or names a [[sensor]].
+void check_vent_sensors(const TableReader& root, const std::vector<VentSpec>& vents, const std::vector<SensorSpec>& sensors);
 
 // The [[zone]] entries (with their [[zone.hole]]s), in file order.
 std::vector<ZoneSpec> read_zones(const TableReader& root, const PreformProperties& bulk);

@@ -26,7 +26,7 @@ const std::vector<TableSchema>& all_tables() {
       {"mold", false, {"outline", "hole"}},
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
       {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure", "open_at", "open_when", "close_at", "close_when"}},
-      {"vent", true, {"name", "from", "to"}},
+      {"vent", true, {"name", "from", "to", "close_at", "close_when"}},
       {"sensor", true, {"name", "at"}},
       {"output", false, {"snapshots", "snapshot_interval", "checkpoint_interval", "checkpoint_wall_interval"}},
   };

@@ -202,6 +202,10 @@ VentSpec read_vent(const TableReader& entry, std::set<std::string>& names_taken)
   spec.name = read_unique_name(vent, names_taken);
   spec.from = vent.point("from");
   spec.to = vent.point("to");
+  if (vent.find("close_at") && vent.find("close_when"))
+    vent.fail("close_when", "give close_at (a time) or close_when (\"arrival\" or a sensor's name), not both");
+  spec.close_at = vent.optional_number("close_at", Interval::non_negative());
+  if (vent.find("close_when")) spec.close_when = vent.string("close_when");
   return spec;
 }
 
@@ -267,6 +271,23 @@ void check_gate_sensors(const TableReader& root, const std::vector<GateSpec>& ga
       if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) continue;
       gate.fail(key, fmt::format("no [[sensor]] named '{}'{}", name, did_you_mean(name, names)));
     }
+  }
+}
+
+void check_vent_sensors(const TableReader& root, const std::vector<VentSpec>& vents, const std::vector<SensorSpec>& sensors) {
+  std::vector<std::string> names;
+  for (const SensorSpec& s : sensors) names.push_back(s.name);
+  const std::vector<TableReader> entries = root.array_of_tables("vent");
+  for (std::size_t v = 0; v < vents.size() && v < entries.size(); ++v) {
+    const std::string& name = vents[v].close_when;
+    const bool sensor = std::find(names.begin(), names.end(), name) != names.end();
+    if (name == kVentArrival && sensor)
+      labelled_by_name(entries[v], "vent")
+          .fail("close_when", "\"arrival\" is ambiguous: a [[sensor]] has that name too; rename the sensor");
+    if (name.empty() || name == kVentArrival || sensor) continue;
+    names.insert(names.begin(), kVentArrival);
+    labelled_by_name(entries[v], "vent")
+        .fail("close_when", fmt::format("neither \"arrival\" nor a [[sensor]]'s name: '{}'{}", name, did_you_mean(name, names)));
   }
 }
 

@@ -14,8 +14,9 @@
 namespace lcmsph {
 
 // 2: every class's state through one serialise function (common/state_stream.hpp), the loop's milestones
-// as plain pairs, trapped air and dry spots without per-entry arrays.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+// as plain pairs, trapped air and dry spots without per-entry arrays. 3: the vents' records (vents that
+// close) and the weakly compressible solver's vent buffer.
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 // Throws OutputError if it cannot be written.
 void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload);

@@ -118,6 +118,7 @@ int Mold::region_of(const std::vector<Opening>& openings, Vec2 p, double depth) 
   // Cheap strip tests first; the point-in-cavity test runs only for candidates.
   for (std::size_t i = 0; i < openings.size(); ++i) {
     const Opening& o = openings[i];
+    if (o.closed) continue;
     if (o.is_circle()) {
       // Inside the hole (outside the cavity by construction), within `depth` of its boundary.
       const double behind = o.radius - norm(p - o.centre);

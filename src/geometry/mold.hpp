@@ -25,10 +25,13 @@ struct Opening {            // a gate or a vent: a segment on the cavity boundar
   int circle_hole = -1;
   Vec2 centre{0.0, 0.0};
   double radius = 0.0;
+  // Vents only: clamped shut (Mold::close_vent). A closed vent is wall: it has no opening region, and
+  // the code that walks the vents skips it.
+  bool closed = false;
   bool is_circle() const { return circle_hole >= 0; }
 };
 
-class Mold {                // immutable after construction
+class Mold {                // immutable after construction, but for vents that close
  public:
   // Throws std::invalid_argument when the outline has fewer than 3 distinct points, an opening
   // has zero length or a gate names a circle hole that does not exist (nothing sensible can be
@@ -48,7 +51,10 @@ class Mold {                // immutable after construction
   // most `depth` behind the segment line (measured against the inward normal). For a gate round a
   // circle hole: p inside that hole, at most `depth` from its boundary.
   int gate_region(Vec2 p, double depth) const;
-  int vent_region(Vec2 p, double depth) const;
+  int vent_region(Vec2 p, double depth) const;  // open vents only
+
+  // Vent `vent` (the case's order) is a wall from now on; its index stays.
+  void close_vent(std::size_t vent) { vents_.at(vent).closed = true; }
 
   Vec2 lower() const { return lower_; }       // bounding box of the outline
   Vec2 upper() const { return upper_; }

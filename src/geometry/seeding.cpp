@@ -179,6 +179,15 @@ std::vector<Vec2> seed_cavity_nodes(const Mold& mold, const Lattice& lattice) {
   return nodes;
 }
 
+std::vector<Vec2> seed_closed_vent_walls(const Mold& open, const Mold& closed, std::size_t vent, const Lattice& lattice,
+                                         int layers) {
+  std::vector<Vec2> walls;
+  const double opening_depth = layers * lattice.spacing + lattice.spacing;  // as seed_wall_particles'
+  for (const Vec2& p : seed_wall_particles(closed, lattice, layers))
+    if (open.vent_region(p, opening_depth) == static_cast<int>(vent)) walls.push_back(p);
+  return walls;
+}
+
 std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, int layers,
                                       CircleWalls circles) {
   if (layers < 0) throw std::invalid_argument("wall layers must not be negative");

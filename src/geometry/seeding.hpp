@@ -53,6 +53,11 @@ enum class CircleWalls {
 std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, int layers,
                                       CircleWalls circles = CircleWalls::rings);
 
+// The wall particles vent `vent` gets when it closes: those seed_wall_particles leaves out of its opening
+// region while it is open. `open`: the mold before it closed, `closed`: after.
+std::vector<Vec2> seed_closed_vent_walls(const Mold& open, const Mold& closed, std::size_t vent, const Lattice& lattice,
+                                         int layers);
+
 // Wall particles inside a circle hole on rings of radius r_k = radius - (k + 0.5) dx, k = 0..layers-1
 // (rings with r_k <= 0 are skipped), each with n_k = max(1, round(2 pi r_k / dx)) evenly spaced
 // points, one fewer while two neighbours would be closer than dx / 2 (only for r_k < dx / 4, where

@@ -16,7 +16,7 @@ constexpr std::size_t kMaxHistory = 400;  // area samples kept per dry spot (thi
 }
 
 DrySpotTracker::DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double dx, double min_area)
-    : nodes_(nodes), neighbours_(4 * nodes.size(), -1), at_vent_(nodes.size(), 0), cell_(dx * dx), min_area_(min_area),
+    : nodes_(nodes), neighbours_(4 * nodes.size(), -1), cell_(dx * dx), min_area_(min_area),
       spot_of_node_(nodes.size(), -1) {
   std::map<std::pair<long, long>, int> index;
   auto key = [dx](Vec2 p) { return std::pair<long, long>{std::lround(p.x / dx - 0.5), std::lround(p.y / dx - 0.5)}; };
@@ -26,8 +26,9 @@ DrySpotTracker::DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes,
     for (int d = 0; d < 4; ++d) {
       const Vec2 q = nodes_[k] + step[d];
       const auto found = index.find(key(q));
-      if (found != index.end()) neighbours_[4 * k + static_cast<std::size_t>(d)] = found->second;
-      else if (mold.vent_region(q, dx) >= 0) at_vent_[k] = 1;
+      int& neighbour = neighbours_[4 * k + static_cast<std::size_t>(d)];
+      if (found != index.end()) neighbour = found->second;
+      else if (const int vent = mold.vent_region(q, dx); vent >= 0) neighbour = -2 - vent;
     }
   }
 }
@@ -46,7 +47,8 @@ struct DrySpotTracker::Seen {
   }
 };
 
-void DrySpotTracker::update(const std::vector<double>& fill_times, double time, const TrappedAir& air) {
+void DrySpotTracker::update(const std::vector<double>& fill_times, double time, const TrappedAir& air,
+                            const std::vector<VentRecord>& vents) {
   const std::size_t n = nodes_.size();
   Seen seen{std::vector<int>(n, -1), std::vector<char>(spots_.size(), 0), std::vector<double>(spots_.size(), 0.0),
             std::vector<std::set<int>>(spots_.size())};
@@ -55,7 +57,7 @@ void DrySpotTracker::update(const std::vector<double>& fill_times, double time, 
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (!std::isnan(fill_times[seed]) || region[seed] >= 0) continue;
     bool vented = false;
-    const std::vector<std::size_t> members = flood_unwetted(seed, regions++, fill_times, region, vented);
+    const std::vector<std::size_t> members = flood_unwetted(seed, regions++, fill_times, region, vents, vented);
     if (vented) continue;
     int id = spot_continued_by(members);
     if (id < 0 && static_cast<double>(members.size()) * cell_ < min_area_) continue;  // a gap in the resin
@@ -86,9 +88,10 @@ void DrySpotTracker::update(const std::vector<double>& fill_times, double time, 
 }
 
 // The 4-connected region of never-wetted nodes round `seed`, numbered `number` in `region`; `vented`
-// when one of its nodes is next to a vent.
+// when one of its nodes is next to a vent that is open.
 std::vector<std::size_t> DrySpotTracker::flood_unwetted(std::size_t seed, int number, const std::vector<double>& fill_times,
-                                                        std::vector<int>& region, bool& vented) const {
+                                                        std::vector<int>& region, const std::vector<VentRecord>& vents,
+                                                        bool& vented) const {
   std::vector<std::size_t> members;
   std::vector<std::size_t> stack{seed};
   region[seed] = number;
@@ -96,9 +99,9 @@ std::vector<std::size_t> DrySpotTracker::flood_unwetted(std::size_t seed, int nu
     const std::size_t k = stack.back();
     stack.pop_back();
     members.push_back(k);
-    vented = vented || at_vent_[k];
     for (int d = 0; d < 4; ++d) {
       const int m = neighbours_[4 * k + static_cast<std::size_t>(d)];
+      if (m <= -2) vented = vented || vents[static_cast<std::size_t>(-2 - m)].open();
       if (m < 0 || region[static_cast<std::size_t>(m)] >= 0 || !std::isnan(fill_times[static_cast<std::size_t>(m)])) continue;
       region[static_cast<std::size_t>(m)] = number;
       stack.push_back(static_cast<std::size_t>(m));

@@ -17,6 +17,7 @@
 
 #include "physics/trapped_air.hpp"
 #include "common/state_stream.hpp"
+#include "boundary/vent_outflow.hpp"
 #include "geometry/mold.hpp"
 #include "common/vec2.hpp"
 
@@ -30,8 +31,10 @@ class DrySpotTracker {
   DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double spacing, double min_area);
 
   // `fill_times` per node (NaN: not wetted), after the fill map's update at `time`; `air` the solver's
-  // trapped air, whose pressure each spot takes (the mean over its nodes).
-  void update(const std::vector<double>& fill_times, double time, const TrappedAir& air);
+  // trapped air, whose pressure each spot takes (the mean over its nodes); `vents` which vents are still
+  // open (a region next to a closed vent only is cut off).
+  void update(const std::vector<double>& fill_times, double time, const TrappedAir& air,
+              const std::vector<VentRecord>& vents);
   std::size_t count() const { return spots_.size(); }
   // [{"formed_s", "centroid_m": [x, y], "area_m2" (now), "max_area_m2", "filled_s" (null while it
   //   lasts), "pressure_pa" (of its air now, relative to ambient), "area_history": [[t, A], ...],
@@ -55,15 +58,15 @@ class DrySpotTracker {
   };
   struct Seen;
   std::vector<std::size_t> flood_unwetted(std::size_t seed, int number, const std::vector<double>& fill_times,
-                                          std::vector<int>& region, bool& vented) const;
+                                          std::vector<int>& region, const std::vector<VentRecord>& vents,
+                                          bool& vented) const;
   int spot_continued_by(const std::vector<std::size_t>& members) const;
   int new_spot(const std::vector<std::size_t>& members, double time);
   static void record_air(Spot& s, double time, double unwetted_area, const std::set<int>& bodies, const TrappedAir& air);
   void outline(const Seen& seen, const TrappedAir& air);
 
   std::vector<Vec2> nodes_;
-  std::vector<int> neighbours_;   // 4 per node, -1 where there is none
-  std::vector<char> at_vent_;
+  std::vector<int> neighbours_;   // 4 per node, -1 where there is none, -2 - v where vent v is
   double cell_ = 0.0, min_area_ = 0.0;
   std::vector<Spot> spots_;
   std::vector<int> spot_of_node_; // the dry spot each node belonged to at the last update, -1

@@ -26,6 +26,9 @@ std::vector<std::string> timeseries_columns(const Case& c) {
                             "leaked_particles", "max_speed_m_s", "steps", "injected_mass_kg_m", "resin_mass_kg_m",
                             "vented_mass_kg_m", "leaked_mass_kg_m", "mass_balance_error"})
     columns.emplace_back(extra);
+  // A vent that can close: 1 while it is open, 0 from its closing on.
+  for (const VentSpec& v : c.vents)
+    if (v.closes()) columns.push_back("vent_" + v.name + "_open");
   return columns;
 }
 
@@ -68,7 +71,10 @@ void RunRecorder::sample(const RunView& run) {
   const FlowDiagnostics d = run.diagnostics();
   const double mean = integrated_time_ > 0.0 ? fraction_integral_ / integrated_time_ : d.filled_fraction;
   fraction_integral_ = integrated_time_ = 0.0;
-  series_.append(timeseries_row(d, mean, run.steps()));
+  std::vector<double> row = timeseries_row(d, mean, run.steps());
+  for (std::size_t v = 0; v < case_.vents.size(); ++v)
+    if (case_.vents[v].closes()) row.push_back(run.vent_records()[v].open() ? 1.0 : 0.0);
+  series_.append(row);
   sensors_.sample(run);
   if (d.leaked_particles > leaked_reported_) {
     fmt::print(stderr, "warning: t = {:.4g} s: {} resin particle(s) found outside the cavity away from any "
@@ -109,6 +115,16 @@ RunSummary RunRecorder::summary(const RunView& run) const {
   s.max_density_variation = max_density_variation_;
   for (std::size_t g = 0; g < case_.gates.size(); ++g) s.gates.push_back({case_.gates[g].name, max_gate_pressure_[g]});
   return s;
+}
+
+nlohmann::json vents_summary_json(const Case& c, const std::vector<VentRecord>& records) {
+  auto time_or_null = [](double t) { return std::isnan(t) ? nlohmann::json(nullptr) : nlohmann::json(t); };
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t v = 0; v < c.vents.size() && v < records.size(); ++v)
+    out[c.vents[v].name] = {{"vented_volume_m2", records[v].vented_volume},
+                            {"arrival_s", time_or_null(records[v].arrival)},
+                            {"closed_at_s", time_or_null(records[v].closed_at)}};
+  return out;
 }
 
 void RunRecorder::serialise(StateArchive& a) {

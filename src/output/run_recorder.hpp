@@ -33,7 +33,7 @@ class RunRecorder {
   void sample(const RunView& run);
   void track_fill(const RunView& run) {
     fill_map_.update(run.particles(), run.time());
-    dry_spots_.update(fill_map_.fill_times(), run.time(), run.trapped_air());
+    dry_spots_.update(fill_map_.fill_times(), run.time(), run.trapped_air(), run.vent_records());
   }
   void track_sensors(const RunView& run) { sensors_.track(run); }  // every step
   void snapshot(const RunView& run);
@@ -65,5 +65,8 @@ class RunRecorder {
   double fraction_integral_ = 0.0, integrated_time_ = 0.0;
   std::size_t leaked_reported_ = 0;
 };
+
+// summary.json's "vents": per vent {"vented_volume_m2", "arrival_s", "closed_at_s"} (null: not yet).
+nlohmann::json vents_summary_json(const Case& c, const std::vector<VentRecord>& records);
 
 }  // namespace lcmsph

@@ -2,6 +2,9 @@
 // What the observers of a run (time series, snapshots, fill-time map, sensors, dry spots, summary) see
 // of the simulation: its state, read-only. The solvers implement it (solvers/fill_solver.hpp); the
 // observers need nothing else of them.
+#include <vector>
+
+#include "boundary/vent_outflow.hpp"
 #include "geometry/mold.hpp"
 #include "output/flow_diagnostics.hpp"
 #include "physics/model_parameters.hpp"
@@ -26,6 +29,8 @@ class RunView {
   virtual double output_pressure_datum() const = 0;
   // The air trapped in dry spots and its pressure (off when the case lets it escape).
   virtual const TrappedAir& trapped_air() const = 0;
+  // Per vent, in the case's order: what left through it, when resin reached it and when it closed.
+  virtual const std::vector<VentRecord>& vent_records() const = 0;
 };
 
 }  // namespace lcmsph

@@ -15,6 +15,7 @@ std::string_view status_name(RunStatus status) {
     case RunStatus::end_time: return "end_time";
     case RunStatus::diverged: return "diverged";
     case RunStatus::interrupted: return "interrupted";
+    case RunStatus::sealed: return "sealed";
   }
   return "unknown";
 }

@@ -14,8 +14,9 @@
 namespace lcmsph {
 
 // How a run ended.
-enum class RunStatus { filled, end_time, diverged, interrupted };
-// "filled", "end_time", "diverged", "interrupted" (summary.json's status).
+// sealed: every vent has closed while a velocity gate feeds a mold with no air left (no solution).
+enum class RunStatus { filled, end_time, diverged, interrupted, sealed };
+// "filled", "end_time", "diverged", "interrupted", "sealed" (summary.json's status).
 std::string_view status_name(RunStatus status);
 
 struct GateSummary {

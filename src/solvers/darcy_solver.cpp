@@ -232,8 +232,25 @@ void DarcySolver::handle_inflow_outflow() {
   Particles& P = particles_;
   const DarcyConversion converted = gates_.convert_and_refill(P, derived_.model.rest_density);
   totals_.inject(converted.volume, converted.mass);
-  remove_vented_resin(P, mold_.vents(), derived_.model.spacing, totals_.outflow);
+  remove_vented_resin(P, mold_.vents(), derived_.model.spacing, totals_.outflow, vent_records_);
+  record_vent_arrivals(vent_records_, time_);
   if (steps_ % kLeakCheckEvery == 0) remove_leaked_resin(P, mold_, 0.25 * derived_.model.spacing, totals_.outflow);
+}
+
+// A closed vent becomes wall particles (stored anywhere: the step sorts every particle by lattice row).
+void DarcySolver::vent_closed(std::size_t vent, const Mold& open) {
+  const ModelParameters& model = derived_.model;
+  const double dx = model.spacing;
+  const Lattice lattice = make_lattice(mold_, dx);
+  for (const Vec2& w : seed_closed_vent_walls(open, mold_, vent, lattice, derived_.wall_layers))
+    particles_.push_back(w.x, w.y, 0.0, 0.0, model.rest_density, model.rest_density * dx * dx, ParticleKind::wall, kWallTag);
+  vents_restored();
+}
+
+void DarcySolver::vents_restored() {
+  const double dx = derived_.model.spacing;
+  preform_.set_walls(particles_, mold_);
+  air_ = make_air_lattice(mold_, make_lattice(mold_, dx), static_cast<int>(std::ceil(kernel_.support() / dx)) + 1);
 }
 
 std::string DarcySolver::check_health(double) const {

@@ -69,6 +69,8 @@ class DarcySolver final : public SolverCore {
   double front_speed() const;
   void move_particles(double dt);
   void handle_inflow_outflow();
+  void vent_closed(std::size_t vent, const Mold& open) override;
+  void vents_restored() override;
   void keep_resin_in_front_of_gates();
   void remove_push_into_gates(Vec2 x, double& dx, double& dy) const;
   // Trapped air (darcy_solver_trapped_air.cpp): the ghosts of a body of trapped air need lists (they

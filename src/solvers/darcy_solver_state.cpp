@@ -10,6 +10,7 @@ void DarcySolver::serialise(StateArchive& a) {
   particles_.serialise(a);
   gates_.serialise(a);
   a.value(totals_);
+  serialise_vents(a);
   for (double* v : {&dt_, &time_}) a.value(*v);
   for (long long* v : {&steps_, &solves_, &iterations_, &density_iterations_}) a.value(*v);
   a.value(first_solve_);

@@ -35,6 +35,8 @@ class FillSolver : public RunView {
   // The gates' states for the coming steps (one per gate, boundary/gate_schedule): open or closed and
   // the drive's value. Without a call every gate stays open at its constant drive.
   virtual void set_gates(const std::vector<GateState>& states) = 0;
+  // Vent `vent` (the case's order) is clamped shut now and is a wall from the next step on.
+  virtual void close_vent(std::size_t vent) = 0;
   // Solver-specific numbers for summary.json (an object).
   virtual nlohmann::json summary_json() const = 0;
 

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -155,6 +156,7 @@ class RunLoop {
   std::optional<RunStatus> advance() {
     loop_.particle_steps += static_cast<double>(solver_.particles().size());
     apply_gate_schedule();
+    apply_vent_schedule();
     solver_.step();
     recorder_.track_sensors(solver_);
     const bool filled = track_fill_fraction();
@@ -162,6 +164,7 @@ class RunLoop {
     const double t = solver_.time();
     std::optional<RunStatus> status;
     if (filled) status = RunStatus::filled;
+    else if (sealed()) status = RunStatus::sealed;
     else if (t >= case_.simulation.end_time - 1e-12 * case_.simulation.end_time) status = RunStatus::end_time;
     const bool sampled = record_outputs(t, status.has_value());
     const bool checkpoint_due = loop_.checkpoint.due(t) || (case_.output.checkpoint_wall_interval > 0.0 &&
@@ -181,6 +184,46 @@ class RunLoop {
     std::vector<GateState> states;
     for (const GateSpec& g : case_.gates) states.push_back(gate_state(g, solver_.time(), first_wet));
     solver_.set_gates(states);
+  }
+
+  // Vents that close at a time, when resin reaches them or when their sensor is wetted: walls from the
+  // coming step on.
+  void apply_vent_schedule() {
+    if (!closing_vents_) return;
+    const std::vector<VentRecord>& records = solver_.vent_records();
+    for (std::size_t v = 0; v < case_.vents.size(); ++v) {
+      const VentSpec& spec = case_.vents[v];
+      if (!spec.closes() || !records[v].open()) continue;
+      const bool shut = spec.close_at ? solver_.time() >= *spec.close_at
+                        : spec.close_when == kVentArrival ? !std::isnan(records[v].arrival)
+                                                          : !std::isnan(recorder_.sensors().first_wet(spec.close_when));
+      if (shut) solver_.close_vent(v);
+    }
+  }
+
+  // Every vent closed while a velocity gate feeds and less than half a particle's cell of the cavity
+  // holds air: the resin has nowhere to go, and the flow no solution. The run ends there, named.
+  bool sealed() {
+    if (!closing_vents_) return false;
+    const std::vector<VentRecord>& records = solver_.vent_records();
+    if (std::any_of(records.begin(), records.end(), [](const VentRecord& r) { return r.open(); })) return false;
+    const double cell = solver_.model().spacing * solver_.model().spacing;
+    if (solver_.filled_fraction() < 1.0 - 0.5 * cell / solver_.derived().cavity_area) return false;
+    const SensorRecorder& sensors = recorder_.sensors();
+    auto first_wet = [&](const std::string& name) { return sensors.first_wet(name); };
+    for (const GateSpec& g : case_.gates) {
+      const GateState s = gate_state(g, solver_.time(), first_wet);
+      if (g.drive != GateDrive::velocity || !s.open || !(s.value > 0.0)) continue;
+      auto last = std::max_element(records.begin(), records.end(),
+                                   [](const VentRecord& a, const VentRecord& b) { return a.closed_at < b.closed_at; });
+      message_ = fmt::format("sealed at t = {:.4g} s: every vent is closed (the last, '{}', at {:.4g} s) and gate '{}' "
+                             "still feeds {:.4g} m/s into a mold with no air left; give the gate a close_at or "
+                             "close_when, or leave a vent open", solver_.time(),
+                             case_.vents[static_cast<std::size_t>(last - records.begin())].name, last->closed_at, g.name,
+                             s.value);
+      return true;
+    }
+    return false;
   }
 
   // The milestones the step crossed and the time the fill threshold was reached (linear within the
@@ -268,7 +311,8 @@ class RunLoop {
     progress_.finish(fmt::format("{}: t = {:.4g} s, filled {:.2f} %, {} steps, {:.1f} s wall{}", status_name(status),
                                  solver_.time(), 100.0 * solver_.filled_fraction(), solver_.steps(), s.wall_s,
                                  s.message.empty() ? "" : " - " + s.message));
-    outcome.exit_code = status == RunStatus::diverged ? 3 : status == RunStatus::interrupted ? 128 + signal_ : 0;
+    outcome.exit_code = status == RunStatus::diverged ? 3 : status == RunStatus::sealed ? 5
+                        : status == RunStatus::interrupted ? 128 + signal_ : 0;
     return outcome;
   }
 
@@ -285,6 +329,7 @@ class RunLoop {
     s.extra["resumes"] = loop_.resumes;
     if (!recorder_.sensors().empty()) s.extra["sensors"] = recorder_.sensors().summary_json();
     s.extra["dry_spots"] = recorder_.dry_spots().summary_json();
+    if (!case_.vents.empty()) s.extra["vents"] = vents_summary_json(case_, solver_.vent_records());
     if (solver_.trapped_air().enabled()) s.extra["trapped_air"] = solver_.trapped_air().summary_json();
     if (status == RunStatus::interrupted) {
       s.message = fmt::format("stopped by signal {}; continue with: lcmsph run --resume {}", signal_,
@@ -297,6 +342,7 @@ class RunLoop {
   const Case& case_;
   const RunOptions& options_;
   const bool constant_gates_ = gates_are_constant(case_.gates);  // no gate opens, closes or ramps
+  const bool closing_vents_ = std::any_of(case_.vents.begin(), case_.vents.end(), [](const VentSpec& v) { return v.closes(); });
   const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
   std::unique_ptr<FillSolver> solver_owner_;
   FillSolver& solver_;

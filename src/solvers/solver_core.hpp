@@ -39,10 +39,22 @@ class SolverCore : public FillSolver {
   const TrappedAir& trapped_air() const final { return trapped_air_; }
   // Resin volume over the cavity area, summed in storage order (a parallel sum would add in an order
   // that depends on the thread count, and the fill's end, and every output, would then too).
+  // With a vent buffer, the volume straddling the vent lines counts by its share inside (vent_straddle).
   double filled_fraction() const final;
+  const std::vector<VentRecord>& vent_records() const final { return vent_records_; }
+  void close_vent(std::size_t vent) final;
 
  protected:
   explicit SolverCore(const Case& c);
+
+  // The solver's part of closing vent `vent`: its walls, and what it built from the open vent. `open`:
+  // the mold as it was.
+  virtual void vent_closed(std::size_t vent, const Mold& open) = 0;
+  // After a checkpoint is read: what the solver builds from the mold, for the vents closed by then
+  // (their walls are among the particles read).
+  virtual void vents_restored() = 0;
+  // The vents' records; reading, closes the vents they say are closed (then vents_restored()).
+  void serialise_vents(StateArchive& a);
 
   // The resin's part (resin_diagnostics) and the totals; the solver adds its time, gates and density.
   FlowDiagnostics resin_and_totals() const;
@@ -60,6 +72,8 @@ class SolverCore : public FillSolver {
   double dt_ = 0.0, time_ = 0.0;
   long long steps_ = 0;
   ResinTotals totals_;
+  std::vector<VentRecord> vent_records_;
+  bool vent_buffer_ = false;  // resin beyond a vent line lives on as outlet particles (the WCSPH solver)
 };
 
 }  // namespace lcmsph

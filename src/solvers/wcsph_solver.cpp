@@ -30,6 +30,7 @@ constexpr long long kTrappedAirEvery = 100;  // steps between searches for trapp
 WcsphSolver::WcsphSolver(const Case& c)
     : SolverCore(c), porous_(!preform_.uniform() || preform_.anisotropic()) {
   trapped_air_wanted_ = c.air.models_trapped_air();
+  vent_buffer_ = true;
   for (double p : region_front_pressure_) zone_capillary_jump_.push_back(p - derived_.model.capillary_pressure);
   const ModelParameters& model = derived_.model;
   // Zoned porosity without a jump at the front: the consistent pressure gradient, which needs the
@@ -122,6 +123,7 @@ void WcsphSolver::evaluate_rates() {
     F.visc_vy[i] = P.vy[i];
   }
   inflow_->update_buffer(P, lists_, pair_kernels_, model, F);  // from resin only
+  update_vent_buffer(P, lists_, pair_kernels_, model, mold_.vents(), F);
   update_wall_particles(P, lists_, pair_kernels_, model, particle_volume_, wall_normals_, F);  // from resin and buffer
 #pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
@@ -223,7 +225,9 @@ void WcsphSolver::handle_inflow_outflow() {
   const Conversion converted = inflow_->convert_and_refill(particles_, derived_.model.rest_density);
   if (converted.particles > 0) lists_stale_ = true;
   totals_.inject(converted.volume, converted.mass);
-  if (remove_vented_resin(particles_, mold_.vents(), derived_.model.spacing, totals_.outflow) > 0) lists_stale_ = true;
+  convert_vented_resin(particles_, mold_.vents(), derived_.model.spacing, totals_.outflow, vent_records_);
+  record_vent_arrivals(vent_records_, time_);
+  if (remove_spent_outlets(particles_, mold_.vents(), kernel_.support()) > 0) lists_stale_ = true;
 }
 
 std::string WcsphSolver::check_health(double density_limit) const {

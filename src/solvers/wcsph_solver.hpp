@@ -55,6 +55,10 @@ class WcsphSolver final : public SolverCore {
   // theirs), so that the terms read s = eps / eps_bulk, the resistance and the Forchheimer coefficient.
   void refresh_preform();
   void handle_inflow_outflow();
+  void vent_closed(std::size_t vent, const Mold& open) override;  // in wcsph_solver_vents.cpp
+  void vents_restored() override;
+  // The walls' normals and preform regions, and the air lattice, from the mold and the walls as they are.
+  void rebuild_wall_geometry();
 
   ParticlePreformFields preform_fields_;
   bool porous_ = false;  // zones or an anisotropic preform: per-particle preform in fields_

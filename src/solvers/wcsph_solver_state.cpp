@@ -10,6 +10,7 @@ void WcsphSolver::serialise(StateArchive& a) {
   for (double* v : {&dt_, &time_, &drift_since_rebuild_}) a.value(*v);
   a.value(steps_);
   a.value(totals_);
+  serialise_vents(a);
   a.value(lists_stale_);
   // The neighbour lists are kept between rebuilds: loading, they are rebuilt from the positions they
   // were built from, so that they hold the same pairs in the same order.

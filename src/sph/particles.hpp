@@ -1,5 +1,5 @@
 #pragma once
-// Particle storage as a structure of arrays. Walls, gate buffers and resin live in the same
+// Particle storage as a structure of arrays. Walls, gate and vent buffers and resin live in the same
 // arrays so that one neighbour search and one set of loops serves them all; `kind` tells them apart.
 #include <cstddef>
 #include <cstdint>
@@ -15,6 +15,8 @@ enum class ParticleKind : std::uint8_t {
   inlet = 2,  // gate buffer particle, moves at the infusion velocity; becomes resin at the gate line
   air = 3,    // Darcy solver only, within a step: a ghost node of the unwetted cavity or behind a vent,
               // carrying the pressure of the free surface continued beyond it (never seen outside step())
+  outlet = 4, // weakly compressible solver: vent buffer particle, resin that crossed a vent line, moving on
+              // with the resin's velocity and carrying the pressure continued to p = 0 at the line
 };
 
 inline constexpr std::int32_t kWallTag = -1;  // the tag of every wall particle
@@ -27,7 +29,8 @@ struct Particles {
   std::vector<double> p;       // solver pressure, Pa: relative to ModelParameters::pressure_datum (eq. 13)
   std::vector<double> m;       // mass per unit depth, kg/m
   std::vector<ParticleKind> kind;
-  std::vector<std::int32_t> tag;  // inlet: gate (column) index; wall: kWallTag; resin: gate it came from
+  std::vector<std::int32_t> tag;  // inlet: gate (column) index; outlet: vent index; wall: kWallTag;
+                                  // resin: gate it came from
 
   std::size_t size() const { return x.size(); }
   bool empty() const { return x.empty(); }

@@ -182,14 +182,16 @@ Interruptions expect_resumed_run_identical(const std::string& case_file, const s
 }
 
 TEST(Resume, DarcyCase1KilledAndResumedIsBitIdentical) {
-  // Case 1 with two sensors, so that sensors.csv and the first-wet times are continued too.
+  // Case 1 with two sensors, so that sensors.csv and the first-wet times are continued too, and its
+  // bottom vent closing when resin reaches it (at about 1.4 s), so that a closed vent's walls are too.
   TempDir cases;
   const fs::path case_file = cases.path() / "case1_sensors.toml";
   std::ofstream(case_file) << read_text(fs::path(LCMSPH_EXAMPLES) / "darcy/case1_single_gate.toml")
                            << "\n[[sensor]]\nname = \"near\"\nat = [0.04, 0.02]\n"
                            << "\n[[sensor]]\nname = \"corner\"\nat = [0.075, 0.004]\n";
   const Interruptions seen = expect_resumed_run_identical(
-      case_file.string(), {"simulation.end_time=3.0", "output.checkpoint_interval=0.1"}, 30);
+      case_file.string(), {"simulation.end_time=3.0", "output.checkpoint_interval=0.1", "vent.bottom.close_when=\"arrival\""},
+      30);
   std::printf("Darcy case 1: survived %d kill -9, %d SIGINT, %d SIGTERM, %d torn checkpoint\n", seen.kills,
               seen.sigints, seen.sigterms, seen.torn);
 }
@@ -197,7 +199,7 @@ TEST(Resume, DarcyCase1KilledAndResumedIsBitIdentical) {
 TEST(Resume, WcsphStripKilledAndResumedIsBitIdentical) {
   const Interruptions seen = expect_resumed_run_identical(
       std::string(LCMSPH_TEST_DATA) + "/strip_short.toml",
-      {"simulation.end_time=0.06", "output.checkpoint_interval=0.003"}, 20);
+      {"simulation.end_time=0.06", "output.checkpoint_interval=0.003", "vent.outlet.close_at=0.03"}, 20);
   std::printf("WCSPH strip: survived %d kill -9, %d SIGINT, %d SIGTERM, %d torn checkpoint\n", seen.kills,
               seen.sigints, seen.sigterms, seen.torn);
 }

@@ -74,6 +74,21 @@ def draw_openings(ax, mold: Mold, zorder: float = 4) -> list[Line2D]:
     return handles
 
 
+def draw_closed_vents(ax, mold: Mold, closings: list[tuple[str, float]], zorder: float = 4.5) -> list[Line2D]:
+    """Vents clamped shut during the run: white dashes over their blue, one legend handle each with
+    the time it closed."""
+    handles = []
+    times = dict(closings)
+    for op in mold.vents:
+        if op.name not in times or op.ring is not None:
+            continue
+        seg = np.array([op.start, op.end]) * CM
+        ax.plot(seg[:, 0], seg[:, 1], color="white", lw=1.6, ls=(0, (3, 2)), zorder=zorder)
+        handles.append(Line2D([], [], color=VENT_COLOUR, lw=4, ls=(0, (3, 1)),
+                              label=f"vent {op.name} closed at t = {fmt_time(times[op.name])} s"))
+    return handles
+
+
 SENSOR_MARKER = {"marker": "D", "ms": 5, "mfc": "white", "mec": "black", "mew": 1.0}
 
 

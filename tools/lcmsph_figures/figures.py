@@ -20,8 +20,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
-from .drawing import (CM, KPA, RUN_COLOURS, draw_mold, fmt_time, legend_columns, mold_aspect,
-                      mold_axes, plt, points_per_metre, save)
+from .drawing import (CM, KPA, RUN_COLOURS, draw_closed_vents, draw_mold, fmt_time, legend_columns,
+                      mold_aspect, mold_axes, plt, points_per_metre, save)
 from .dry_spot_figures import (DrySpotLocator, draw_dry_spots_on_map, draw_dry_spots_on_snapshot,
                                snapshot_dry_spot_handles)
 from .fill_map import NotALatticeError, dry_time, lattice_map
@@ -200,6 +200,10 @@ def plot_wetted_fraction(run: RunData, path: Path, title: str, notes: list[str],
         add_marker(record, "first_vent_contact", t_vent)
         ax.axvline(t_vent, color="#1f4fd6", ls="--", lw=1.0,
                    label=f"first vent contact, t = {fmt_time(t_vent)} s")
+    for name, t_closed in run.vent_closings():
+        add_marker(record, "vent_closed", t_closed, details={"vent": name})
+        ax.axvline(t_closed, color="#1f4fd6", ls=":", lw=1.2,
+                   label=f"vent {name} closed, t = {fmt_time(t_closed)} s")
     marks = run.time_to_fraction()
     for (k, v), marker in zip(marks.items(), "osD^vP*"):
         plot_marker(ax, record, "time_to_fraction", v, 100 * k, {"fraction": k}, ls="",
@@ -331,6 +335,7 @@ def plot_fill_time_map(run: RunData, path: Path, title: str, notes: list[str],
     record["contour_levels_s"] = levels
     fig.colorbar(mesh, cax=ax.inset_axes([1.03, 0.0, 0.025, 1.0]), label="fill time (s)")
     handles = draw_mold(ax, run.mold)
+    handles += draw_closed_vents(ax, run.mold, run.vent_closings())
     n_dry = int((~wet).sum())
     end_text = f" by t = {fmt_time(run.final_time())} s"
     if n_dry:

@@ -160,6 +160,15 @@ class RunData:
         hit = np.nonzero(np.nan_to_num(v, nan=0.0) > 0.0)[0]
         return float(self.time[hit[0]]) if hit.size else None
 
+    def vent_closings(self) -> list[tuple[str, float]]:
+        """(vent name, time it was clamped shut) from summary.json's "vents", in time order."""
+        out = []
+        for name, v in (self.summary.get("vents") or {}).items():
+            t = v.get("closed_at_s") if isinstance(v, dict) else None
+            if isinstance(t, (int, float)) and math.isfinite(t):
+                out.append((str(name), float(t)))
+        return sorted(out, key=lambda item: item[1])
+
     # ---- sensors ------------------------------------------------------------------------------
 
     @property
