@@ -33,6 +33,7 @@ add_executable(lcmsph_validation_tests ${VALIDATION_TEST_SOURCES})
 target_link_libraries(lcmsph_validation_tests PRIVATE lcmsph_core lcmsph_test_support GTest::gtest_main)
 lcmsph_warnings(lcmsph_validation_tests)
 target_compile_definitions(lcmsph_validation_tests PRIVATE
+  LCMSPH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LCMSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 gtest_discover_tests(lcmsph_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 1800)
 

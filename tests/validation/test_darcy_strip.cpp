@@ -12,6 +12,8 @@
 #include <string>
 
 #include "case/case_loader.hpp"
+#include "darcy_fill_oracle.hpp"
+#include "geometry/mold.hpp"
 #include "solvers/darcy_solver.hpp"
 
 namespace {
@@ -70,6 +72,45 @@ TEST(DarcyStrip, ConstantPressureFrontFollowsTheSquareRootLaw) {
                 d.gate_flow_rates[0], flow, 100 * (d.gate_flow_rates[0] / flow - 1));
     EXPECT_NEAR(d.front_xmax, front, 0.02 * front) << "front at " << fraction;
     EXPECT_NEAR(d.gate_pressures[0], P, 1e-9 * P);
+    EXPECT_EQ(d.leaked_particles, 0u);
+  }
+}
+
+// The strip gated from one long side (tests/data/darcy_side_gate_strip.toml: a 1 cm velocity gate on
+// the bottom edge at the left end, the vent over the right end), against the finite-volume oracle of
+// tests/support at equal filled fractions, with the volume and mass balances. Reported as breaking the
+// first pressure solve (issue 19); on this code it does not: every solve converges, and from a quarter
+// full on the gate pressure is within 2.1 % of the oracle's (-13 % at 2 and 10 %, while the resin
+// spreads over the height at the gate, where the oracle's fill-factor front is a cell wide).
+TEST(DarcyStrip, VelocityGateOnALongSideMatchesTheOracle) {
+  const lcmsph::Case c = lcmsph::load_case(std::string(LCMSPH_TEST_DATA) + "/darcy_side_gate_strip.toml", {});
+  lcmsph::DarcySolver solver(c);
+  const lcmsph::Mold mold(c.mold, c.gates, c.vents);
+  lcmsph::oracle::DarcyFillOracle fv(mold, lcmsph::oracle::settings_from_case(c));
+  const double U = c.gates[0].velocity, w = 0.01, dx = c.sph.spacing, eps = c.preform.porosity;
+  for (double fraction : {0.25, 0.50, 0.75, 0.95}) {
+    while (solver.filled_fraction() < fraction) {
+      const bool solves = solver.diagnostics().resin_particles > 0;  // before the first row is in, no solve
+      solver.step();
+      ASSERT_EQ(solver.check_health(0.0), "") << "t = " << solver.time();
+      if (solves) { ASSERT_TRUE(solver.last_solve().converged) << "t = " << solver.time(); }
+    }
+    const lcmsph::FlowDiagnostics d = solver.diagnostics();
+    for (double t = fv.state().time; fv.state().filled_fraction < d.filled_fraction; t += 2e-4) fv.run_until(t);
+    const double p = d.gate_pressures[0], reference = fv.state().gate_pressures[0];
+    std::printf("[ darcy side gate ] %2.0f %%: t = %.4f s, injected %.4e m2 (U w t %.4e), mass balance %.1e, gate %.0f Pa "
+                "(oracle at t = %.4f s: %.0f Pa, %+.2f %%)\n", 100 * fraction, d.time, d.injected_volume, U * w * d.time,
+                d.mass_balance_error(), p, fv.state().time, reference, 100 * (p / reference - 1));
+    // The gate converts whole rows (w dx each): the injected volume leads U w t by less than a row.
+    EXPECT_GE(d.injected_volume, U * w * d.time - 1e-12);
+    EXPECT_LE(d.injected_volume, U * w * d.time + w * dx);
+    EXPECT_NEAR(d.filled_fraction, d.injected_volume / solver.derived().cavity_area, 1e-9)
+        << "the resin fills what entered (nothing vented yet)";
+    EXPECT_NEAR(d.gate_flow_rates[0], eps * U * w, 1e-12);
+    EXPECT_LT(std::abs(d.mass_balance_error()), 1e-12);
+    EXPECT_TRUE(std::isfinite(p));
+    EXPECT_GT(p, 0.0);
+    EXPECT_NEAR(p, reference, 0.03 * reference) << "gate pressure at " << fraction;
     EXPECT_EQ(d.leaked_particles, 0u);
   }
 }
