@@ -35,7 +35,7 @@ struct Conversion {
 
 class GateInflow {
  public:
-  // The buffer's columns are put on the particle lattice where the gate allows (gate_row(gate, lattice)).
+  // The buffer's columns continue the walls beside each gate (gate_row(gate, lattice)).
   GateInflow(const std::vector<Opening>& gates, const std::vector<double>& velocities, const Lattice& lattice,
              int layers);
 

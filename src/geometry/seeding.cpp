@@ -7,6 +7,7 @@
 #include <string>
 #include <tuple>
 
+#include "geometry/fitted_walls.hpp"
 #include "geometry/polygon.hpp"
 
 namespace lcmsph {
@@ -203,6 +204,7 @@ std::vector<Vec2> seed_wall_particles(const Mold& mold, const Lattice& lattice, 
     if (mold.gate_region(p, opening_depth) >= 0 || mold.vent_region(p, opening_depth) >= 0) return;
     walls.push_back(p);
   });
+  walls = fit_walls_to_edges(mold, lattice, layers, opening_depth, walls);
   if (circles == CircleWalls::rings) {
     for (std::size_t k = 0; k < mold.circle_holes().size(); ++k) {
       if (is_gate_hole(mold, k)) continue;  // an opening: its rings are the gate's buffer
@@ -244,26 +246,7 @@ GateRow gate_row(const Opening& gate, double dx) {
   return row;
 }
 
-GateRow gate_row(const Opening& gate, const Lattice& lattice) {
-  const double dx = lattice.spacing;
-  const bool along_x = std::abs(gate.tangent.y) < 1e-12, along_y = std::abs(gate.tangent.x) < 1e-12;
-  if (!along_x && !along_y) return gate_row(gate, dx);
-  // Coordinates along the gate axis: the gate spans [lo, hi], nodes sit at origin + (i + 0.5) dx.
-  const double from = along_x ? gate.from.x : gate.from.y, to = along_x ? gate.to.x : gate.to.y;
-  const double lo = std::min(from, to), hi = std::max(from, to), origin = along_x ? lattice.origin.x : lattice.origin.y;
-  const double tolerance = 1e-9 * dx;
-  const long first = static_cast<long>(std::ceil((lo + tolerance - origin) / dx - 0.5));
-  const long last = static_cast<long>(std::floor((hi - tolerance - origin) / dx - 0.5));
-  if (last < first) return gate_row(gate, dx);
-  GateRow row;
-  row.row_spacing = gate.width / static_cast<double>(last - first + 1);
-  for (long i = first; i <= last; ++i) {
-    const double c = origin + (static_cast<double>(i) + 0.5) * dx;
-    row.points.push_back(along_x ? Vec2{c, gate.from.y} : Vec2{gate.from.x, c});
-  }
-  if (from > to) std::reverse(row.points.begin(), row.points.end());  // from -> to, as gate_row(gate, dx)
-  return row;
-}
+GateRow gate_row(const Opening& gate, const Lattice& lattice) { return gate_row(gate, lattice.spacing); }
 
 namespace {
 

@@ -75,13 +75,11 @@ struct GateRow {
 };
 GateRow gate_row(const Opening& gate, double dx);
 
-// The row on the particle lattice where it can be: for a gate along x or y, one point per lattice
-// column (or row) whose node lies strictly inside the gate segment, at that node's coordinate along
-// the gate, with row_spacing = width / count so that the row still carries the volume flux U w.
-// Then the buffer's columns continue the wall lattice on either side of the gate (a gate whose ends
-// are not at node positions would otherwise put its last column 0.25 dx from a wall node on one side
-// and 1.25 dx on the other, as on the comb mold). Slanted gates, or gates with no node inside, fall
-// back to gate_row(gate, lattice.spacing).
+// The row that continues the walls on either side of the gate. The walls beside a gate are fitted to
+// its edge (fitted_walls.hpp) and keep their particles a spacing from the buffer's last column, the
+// buffer's columns spread evenly along the gate, gate_row(gate, lattice.spacing). (Columns on the
+// lattice's nodes, as before the walls were fitted, would leave 1.375 dx at one end of the centre
+// gate of the comb at 2 mm and 0.625 dx at the other.)
 GateRow gate_row(const Opening& gate, const Lattice& lattice);
 
 // The full inflow buffer of one gate: `layers` rows at depths (l + 0.5) dx, l = 0..layers-1,

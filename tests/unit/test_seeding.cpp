@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -200,9 +201,17 @@ TEST(SeedingWalls, CombIsSealedExceptAtOpenings) {
   }
   EXPECT_EQ(walls.size() - lattice_walls.size(),
             3 * circle_ring_particles(g.circle_holes[0], lattice.spacing, layers).size());
+  // The walls are fitted to the edges (fitted_walls.hpp), not on the nodes where the comb's edges are
+  // off the lattice's phase: a node's cell holds a wall particle (max-norm within half a spacing).
+  double farthest = 0.0;
   auto is_wall = [&](Vec2 q) {
-    return count_if_points(lattice_walls, [&](Vec2 p) { return norm(p - q) < 1e-9; }) > 0;
+    double nearest = 1e300;
+    for (const Vec2 p : lattice_walls) nearest = std::min(nearest, std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)));
+    farthest = std::max(farthest, nearest);
+    return nearest <= 0.5 * mm;
   };
+  auto in_opening = [&](Vec2 q) { return mold.gate_region(q, (layers + 1) * mm) >= 0 || mold.vent_region(q, (layers + 1) * mm) >= 0; };
+  for (const Vec2 p : lattice_walls) ASSERT_FALSE(in_opening(p)) << "wall in an opening " << p.x << ", " << p.y;
   // Every lattice node outside the cavity but within `layers` spacings of it (Euclidean) and not
   // in a circle is a wall, unless it is in an opening region.
   const double depth = (layers + 1) * mm;
@@ -212,8 +221,7 @@ TEST(SeedingWalls, CombIsSealedExceptAtOpenings) {
       const Vec2 q = lattice.node(i, j);
       if (mold.inside_cavity(q) || in_circle(q) || mold.distance_to_boundary(q) > layers * mm) continue;
       if (mold.gate_region(q, depth) >= 0 || mold.vent_region(q, depth) >= 0) {
-        EXPECT_FALSE(is_wall(q)) << "opening node " << q.x << ", " << q.y;
-        ++openings;
+        ++openings;  // no wall particle in it (checked above)
       } else {
         EXPECT_TRUE(is_wall(q)) << "unsealed node " << q.x << ", " << q.y;
         ++checked;
@@ -222,6 +230,8 @@ TEST(SeedingWalls, CombIsSealedExceptAtOpenings) {
   }
   EXPECT_GT(checked, 1000);
   EXPECT_GT(openings, 100);
+  std::printf("[ measured ] comb at 1 mm: a wall particle within %.3f dx (max-norm) of every node of the wall band\n",
+              farthest / mm);
 }
 
 TEST(SeedingWalls, CircleRingsFollowTheCurve) {
@@ -308,33 +318,21 @@ TEST(SeedingGate, RowSpacingAndPositions) {
   EXPECT_NEAR(buffer[1].x, -1.5 * mm, 1e-15);
 }
 
-// A gate whose ends are not at node positions (the comb: lattice nodes a quarter spacing off the
-// edges) gets its columns on the lattice, one per node inside the gate, carrying the width between them.
-TEST(SeedingGate, RowOnTheLatticeFollowsTheWallColumns) {
+// The row that continues the walls (fitted to the edges, spread evenly along them) is the uniform row
+// whatever the lattice; the walls beside it: tests/unit/test_fitted_walls.cpp.
+TEST(SeedingGate, RowBesideTheWallsIsTheUniformRow) {
   Opening gate;
   gate.from = {4.5 * cm, 6 * cm};  // right to left along the top edge, inward normal down
   gate.to = {3.5 * cm, 6 * cm};
   gate.width = 1 * cm;
   gate.tangent = {-1, 0};
   gate.inward_normal = {0, -1};
-  const Lattice lattice{{0.75 * mm, 0.0}, 1 * mm};  // nodes at x = (i + 0.25) mm
-  const GateRow row = gate_row(gate, lattice);
-  ASSERT_EQ(row.points.size(), 10u);
-  EXPECT_NEAR(row.row_spacing, 1 * mm, 1e-15);
-  for (std::size_t k = 0; k < row.points.size(); ++k) {
-    EXPECT_NEAR(row.points[k].x, 44.25 * mm - static_cast<double>(k) * mm, 1e-12);  // from -> to
-    EXPECT_NEAR(row.points[k].y, 6 * cm, 1e-15);
+  for (const Lattice& lattice : {Lattice{{0.75 * mm, 0.0}, 1 * mm}, Lattice{{0.0, 0.0}, 1 * mm}}) {
+    const GateRow row = gate_row(gate, lattice), uniform = gate_row(gate, 1 * mm);
+    ASSERT_EQ(row.points.size(), uniform.points.size());
+    EXPECT_EQ(row.row_spacing, uniform.row_spacing);
+    for (std::size_t k = 0; k < uniform.points.size(); ++k) EXPECT_EQ(norm(row.points[k] - uniform.points[k]), 0.0);
   }
-  // On a lattice whose nodes sit half a spacing inside the gate ends it is the uniform row.
-  const GateRow centred = gate_row(gate, Lattice{{0.0, 0.0}, 1 * mm});
-  const GateRow uniform = gate_row(gate, 1 * mm);
-  ASSERT_EQ(centred.points.size(), uniform.points.size());
-  for (std::size_t k = 0; k < uniform.points.size(); ++k) EXPECT_NEAR(norm(centred.points[k] - uniform.points[k]), 0.0, 1e-12);
-  // A slanted gate keeps the uniform row.
-  gate.to = {3.5 * cm, 5 * cm};
-  gate.width = std::sqrt(2.0) * cm;
-  gate.tangent = {-std::sqrt(0.5), -std::sqrt(0.5)};
-  EXPECT_EQ(gate_row(gate, lattice).points.size(), gate_row(gate, 1 * mm).points.size());
 }
 
 // ---------------------------------------------------------------------------------------------
