@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "case/case_loader.hpp"
+#include "geometry/mold.hpp"
 #include "solvers/wcsph_solver.hpp"
 
 namespace {
@@ -188,5 +189,36 @@ TEST(WallsAndCorners, SquareMoldUntilTheVentWendland) { run_square_mold("wendlan
 // the wall) and the symmetric pressure term then attracted. Walls only push now (resin-wall pressures
 // clipped at zero, physics/pressure_gradient.cpp), and this test keeps it so.
 TEST(WallsAndCorners, SquareMoldUntilTheVentQuartic) { run_square_mold("quartic", 0.44); }
+
+// A tooth of the comb at 2 mm (tests/data/comb_tooth_2mm.toml), whose faces are off the lattice's
+// phase: resin turns round both convex top corners of the tooth and runs down its faces. With the
+// walls on the lattice nodes, the first layer behind each face lay 0.875 dx deep and two particles were
+// pushed 0.25 dx past a face just below a top corner (0.39 dx from the corner's wall particle) and
+// removed as leaked, at 0.87 and 0.97 s; with the layers fitted to the edges (geometry/fitted_walls)
+// the deepest excursion past a face is 0.018 dx.
+TEST(WallsAndCorners, ToothOfTheCombAt2mmHoldsAtItsConvexCorners) {
+  const lcmsph::Case c = lcmsph::load_case(std::string(LCMSPH_TEST_DATA) + "/comb_tooth_2mm.toml", {});
+  const lcmsph::Mold mold(c.mold, c.gates, c.vents);
+  WcsphSolver solver(c);
+  const double dx = c.sph.spacing;
+  double deepest = 0.0;  // beyond the faces of the tooth, outside the cavity
+  lcmsph::Vec2 deepest_at{0.0, 0.0};
+  while (solver.time() < c.simulation.end_time) {
+    solver.step();
+    if (solver.steps() % 200 != 0) continue;
+    ASSERT_EQ(solver.check_health(0.05), "") << "t = " << solver.time();
+    const lcmsph::Particles& P = solver.particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const lcmsph::Vec2 x{P.x[i], P.y[i]};
+      if (P.kind[i] != ParticleKind::resin || x.y < 0.0 || mold.inside_cavity(x)) continue;  // below 0: vented
+      if (mold.distance_to_boundary(x) > deepest) deepest = mold.distance_to_boundary(x), deepest_at = x;
+    }
+  }
+  const lcmsph::FlowDiagnostics d = solver.diagnostics();
+  std::printf("[ comb tooth 2 mm ] t = %.2f s, filled %.3f: deepest resin beyond a wall %.3f dx (at %.4f, %.4f m), "
+              "leaked %zu\n", d.time, d.filled_fraction, deepest / dx, deepest_at.x, deepest_at.y, d.leaked_particles);
+  EXPECT_GT(d.filled_fraction, 0.6);  // the resin has turned both corners and run down the faces
+  EXPECT_EQ(d.leaked_particles, 0u) << "resin went through the tooth";
+}
 
 }  // namespace
