@@ -16,6 +16,8 @@ enum class ViscosityForm { strain_rate, off };     // strain_rate: eq. (10) 2nd 
 // symmetric: eq. (10) 1st term as the paper writes it; consistent: physics/pressure_gradient's form for
 // zoned porosity; automatic: consistent where a zone's porosity differs and no capillary jump is at the front.
 enum class PressureGradientForm { automatic, symmetric, consistent };
+// The periodic re-initialisation of the resin's density (physics/density_filter.hpp).
+enum class DensityFilter { off, shepard, mls };
 enum class CapillaryMode { off, automatic, fixed };  // automatic: eqs. (3)-(4)
 
 struct Polygon {
@@ -86,6 +88,8 @@ struct SphSettings {
   // delta of delta-SPH's density diffusion (physics/density_diffusion); 0: off. Absent: 0.1 where a
   // zone's porosity differs from the bulk's (its consistent pressure gradient needs it), else off.
   std::optional<double> density_diffusion;
+  DensityFilter density_filter = DensityFilter::off;
+  int density_filter_every = 30;           // steps between two re-initialisations
 };
 
 struct Circle {

@@ -20,7 +20,7 @@ const std::vector<TableSchema>& all_tables() {
       {"sph",
        false,
        {"spacing", "smoothing_ratio", "kernel", "max_density_variation", "sound_speed", "time_step", "cfl",
-        "darcy", "viscosity", "wall_layers", "shifting", "density_diffusion", "pressure_gradient"}},
+        "darcy", "viscosity", "wall_layers", "shifting", "density_diffusion", "pressure_gradient", "density_filter", "density_filter_every"}},
       {"darcy", false, {"courant", "linear_solver", "tolerance", "shifting", "max_time_step"}},
       {"air", false, {"ambient_pressure", "trapped"}},
       {"mold", false, {"outline", "hole"}},

@@ -151,6 +151,10 @@ SphSettings read_sph(const TableReader& sph) {
       {{"auto", PressureGradientForm::automatic}, {"symmetric", PressureGradientForm::symmetric}, {"consistent", PressureGradientForm::consistent}},
       settings.pressure_gradient);
   settings.density_diffusion = sph.optional_number("density_diffusion", Interval::closed(0.0, 0.5));
+  settings.density_filter = sph.choice_or<DensityFilter>(
+      "density_filter", {{"off", DensityFilter::off}, {"shepard", DensityFilter::shepard}, {"mls", DensityFilter::mls}},
+      settings.density_filter);
+  settings.density_filter_every = sph.integer_or("density_filter_every", settings.density_filter_every, 1);
   return settings;
 }
 

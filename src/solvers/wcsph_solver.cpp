@@ -12,6 +12,7 @@
 #include "physics/continuity.hpp"
 #include "physics/darcy_drag.hpp"
 #include "physics/density_diffusion.hpp"
+#include "physics/density_filter.hpp"
 #include "physics/equation_of_state.hpp"
 #include "physics/particle_shifting.hpp"
 #include "physics/pressure_gradient.hpp"
@@ -48,6 +49,8 @@ WcsphSolver::WcsphSolver(const Case& c)
   dt_ = derived_.time_step;
   skin_ = 0.2 * dx;
   shifting_coefficient_ = c.sph.shifting;
+  density_filter_ = c.sph.density_filter;
+  density_filter_every_ = c.sph.density_filter_every;
 
   std::vector<double> velocities;
   for (const GateSpec& g : c.gates) velocities.push_back(g.velocity);
@@ -208,6 +211,9 @@ void WcsphSolver::step() {
     if (resin) correct_full_step(rho0_[i], fields_.drho[i], dt, P.rho[i]);
     max_speed = std::max(max_speed, std::hypot(vcx, vcy));
   }
+  // Kernels of the half step: the positions differ by |v| dt / 2, 1e-4 of a spacing.
+  if ((steps_ + 1) % density_filter_every_ == 0)
+    filter_density(P, lists_, pair_kernels_, kernel_.value(0.0), density_filter_, fields_);
   double shift = 0.0;
   if (shifting_coefficient_ > 0.0) {
     // Gradient from the half-step kernels (positions differ by |v| dt / 2, 1e-4 of a spacing).

@@ -64,6 +64,8 @@ class WcsphSolver final : public SolverCore {
   bool porous_ = false;  // zones or an anisotropic preform: per-particle preform in fields_
   SmoothPreform smooth_preform_;  // zoned preforms: the porosity and resistance the resin reads
   double density_diffusion_ = 0.0;  // delta h c_s of the density diffusion (0: off)
+  DensityFilter density_filter_ = DensityFilter::off;  // physics/density_filter.hpp
+  int density_filter_every_ = 30;                      // steps between two filterings
   double ordering_pressure_ = 0.0;  // p_b of the consistent pressure gradient (zoned porosity)
   bool consistent_gradient_ = false;  // zoned porosity, no capillary jump at the front
   std::unique_ptr<GateInflow> inflow_;
