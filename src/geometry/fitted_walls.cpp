@@ -74,7 +74,8 @@ std::vector<Part> openings_on(const WallEdge& edge, const Mold& mold, double dx)
     if (hi > lo) taken.push_back({lo, hi, offset, offset});
   };
   for (const Opening& o : mold.gates()) add(o, dx - 0.5 * gate_row(o, dx).row_spacing);
-  for (const Opening& o : mold.vents()) add(o, 0.5 * dx);
+  for (const Opening& o : mold.vents())
+    if (!o.closed) add(o, 0.5 * dx);  // a closed vent is wall
   std::sort(taken.begin(), taken.end(), [](const Part& a, const Part& b) { return a.lo < b.lo; });
   return taken;
 }

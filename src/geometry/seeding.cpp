@@ -184,8 +184,19 @@ std::vector<Vec2> seed_closed_vent_walls(const Mold& open, const Mold& closed, s
                                          int layers) {
   std::vector<Vec2> walls;
   const double opening_depth = layers * lattice.spacing + lattice.spacing;  // as seed_wall_particles'
-  for (const Vec2& p : seed_wall_particles(closed, lattice, layers))
-    if (open.vent_region(p, opening_depth) == static_cast<int>(vent)) walls.push_back(p);
+  // The walls beside the vent were fitted to the edge's parts on each side of it; where the closed
+  // edge's layers, spread over the whole edge, come closer than half a spacing to one of those, the
+  // one already there stays.
+  const std::vector<Vec2> beside = seed_wall_particles(open, lattice, layers);
+  const double too_close = 0.25 * lattice.spacing * lattice.spacing;
+  for (const Vec2& p : seed_wall_particles(closed, lattice, layers)) {
+    if (open.vent_region(p, opening_depth) != static_cast<int>(vent)) continue;
+    const bool taken = std::any_of(beside.begin(), beside.end(), [&](const Vec2& q) {
+      const Vec2 d = p - q;
+      return d.x * d.x + d.y * d.y < too_close;
+    });
+    if (!taken) walls.push_back(p);
+  }
   return walls;
 }
 
