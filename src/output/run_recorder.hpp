@@ -44,6 +44,7 @@ class RunRecorder {
   RunSummary summary(const RunView& run) const;
   const SensorRecorder& sensors() const { return sensors_; }
   const DrySpotTracker& dry_spots() const { return dry_spots_; }
+  const FillTimeMap& fill_map() const { return fill_map_; }
 
   // The observers' state for a checkpoint (the time series synced first: the checkpoint records its
   // length).

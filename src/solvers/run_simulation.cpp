@@ -160,7 +160,13 @@ class RunLoop {
     solver_.step();
     recorder_.track_sensors(solver_);
     const bool filled = track_fill_fraction();
-    if (solver_.steps() % kHealthCheckEvery == 0 && !passes_health_check()) return RunStatus::diverged;
+    // A closed mold fed by a velocity gate is checked every step: its end comes within a few steps.
+    const bool closed_and_fed = gate_feeding_a_closed_mold() != nullptr;
+    if ((closed_and_fed || solver_.steps() % kHealthCheckEvery == 0) && !passes_health_check()) {
+      if (sealed_when_unsound(unsound_problem_)) return RunStatus::sealed;  // ends with its last sound state
+      recorder_.sample(solver_);  // the series and maxima show the unsound state
+      return RunStatus::diverged;
+    }
     const double t = solver_.time();
     std::optional<RunStatus> status;
     if (filled) status = RunStatus::filled;
@@ -201,29 +207,63 @@ class RunLoop {
     }
   }
 
-  // Every vent closed while a velocity gate feeds and less than half a particle's cell of the cavity
-  // holds air: the resin has nowhere to go, and the flow no solution. The run ends there, named.
-  bool sealed() {
-    if (!closing_vents_) return false;
+  // Every vent closed while a velocity gate feeds: the resin has nowhere to go once the air is gone (the
+  // air left, trapped, only takes it by compressing without bound). The gate that feeds, or none.
+  const GateSpec* gate_feeding_a_closed_mold() {
+    if (!closing_vents_) return nullptr;
     const std::vector<VentRecord>& records = solver_.vent_records();
-    if (std::any_of(records.begin(), records.end(), [](const VentRecord& r) { return r.open(); })) return false;
-    const double cell = solver_.model().spacing * solver_.model().spacing;
-    if (solver_.filled_fraction() < 1.0 - 0.5 * cell / solver_.derived().cavity_area) return false;
+    if (std::any_of(records.begin(), records.end(), [](const VentRecord& r) { return r.open(); })) return nullptr;
     const SensorRecorder& sensors = recorder_.sensors();
     auto first_wet = [&](const std::string& name) { return sensors.first_wet(name); };
     for (const GateSpec& g : case_.gates) {
       const GateState s = gate_state(g, solver_.time(), first_wet);
-      if (g.drive != GateDrive::velocity || !s.open || !(s.value > 0.0)) continue;
-      auto last = std::max_element(records.begin(), records.end(),
-                                   [](const VentRecord& a, const VentRecord& b) { return a.closed_at < b.closed_at; });
-      message_ = fmt::format("sealed at t = {:.4g} s: every vent is closed (the last, '{}', at {:.4g} s) and gate '{}' "
-                             "still feeds {:.4g} m/s into a mold with no air left; give the gate a close_at or "
-                             "close_when, or leave a vent open", solver_.time(),
-                             case_.vents[static_cast<std::size_t>(last - records.begin())].name, last->closed_at, g.name,
-                             s.value);
-      return true;
+      if (g.drive == GateDrive::velocity && s.open && s.value > 0.0) return &g;
     }
-    return false;
+    return nullptr;
+  }
+
+  // No air left: the filled fraction within half a particle's cell of the cavity, or every node of the
+  // fill-time map wetted (the weakly compressible resin, compressed by the gate, fills the mold with
+  // less than the cavity's volume m / rho).
+  bool no_air_left() const {
+    const double cell = solver_.model().spacing * solver_.model().spacing;
+    if (solver_.filled_fraction() >= 1.0 - 0.5 * cell / solver_.derived().cavity_area) return true;
+    const FillTimeMap& map = recorder_.fill_map();
+    return map.wetted_nodes() == map.nodes().size();
+  }
+
+  std::string sealed_message(const GateSpec& gate, const std::string& what) const {
+    const std::vector<VentRecord>& records = solver_.vent_records();
+    auto last = std::max_element(records.begin(), records.end(),
+                                 [](const VentRecord& a, const VentRecord& b) { return a.closed_at < b.closed_at; });
+    const double speed = gate_state(gate, solver_.time(), [&](const std::string& name) {
+                           return recorder_.sensors().first_wet(name);
+                         }).value;
+    return fmt::format("sealed at t = {:.4g} s: every vent is closed (the last, '{}', at {:.4g} s) and gate '{}' still "
+                       "feeds {:.4g} m/s {}; give the gate a close_at or close_when, or leave a vent open",
+                       solver_.time(), case_.vents[static_cast<std::size_t>(last - records.begin())].name,
+                       last->closed_at, gate.name, speed, what);
+  }
+
+  // The run ends sealed when the air is gone.
+  bool sealed() {
+    const GateSpec* gate = gate_feeding_a_closed_mold();
+    if (gate == nullptr || !no_air_left()) return false;
+    message_ = sealed_message(*gate, "into a mold with no air left");
+    return true;
+  }
+
+  // A state gone bad in a closed mold that a velocity gate feeds is that mold's end, not an instability
+  // of the numerics: the trapped air's pressure rises without bound as the gate squeezes it (the weakly
+  // compressible resin's density then runs away), or the last of the air is below what the Darcy
+  // solver resolves and its pressure system has no free surface left. Named sealed, with what went.
+  bool sealed_when_unsound(const std::string& problem) {
+    const GateSpec* gate = gate_feeding_a_closed_mold();
+    if (gate == nullptr) return false;
+    restore_state(solver_, loop_.last_good);  // its numbers, not those of the state gone bad
+    message_ = sealed_message(*gate, fmt::format("into a mold {:.4g} % filled, whose air takes no more ({})",
+                                                 100.0 * solver_.filled_fraction(), problem));
+    return true;
   }
 
   // The milestones the step crossed and the time the fill threshold was reached (linear within the
@@ -245,13 +285,12 @@ class RunLoop {
     return filled;
   }
 
-  // A sound state is the new last good one; an unsound one is recorded (so the series and maxima show
-  // it) with the reason and what to change.
+  // A sound state is the new last good one; an unsound one leaves the reason and what to change.
   bool passes_health_check() {
     const std::string problem = solver_.check_health(5.0 * case_.sph.max_density_variation);
     if (!problem.empty()) {
+      unsound_problem_ = problem;
       message_ = solver_entry(case_.simulation.solver).divergence_advice(case_, solver_, problem);
-      recorder_.sample(solver_);
       return false;
     }
     recorder_.track_fill(solver_);
@@ -296,9 +335,10 @@ class RunLoop {
   }
 
   RunOutcome finish(RunStatus status) {
-    if (status == RunStatus::diverged) {
+    if (status == RunStatus::diverged || !unsound_problem_.empty()) {
       restore_state(solver_, loop_.last_good);
       recorder_.snapshot(solver_.particles(), solver_.time(), solver_.output_pressure_datum(), "last_good");
+      if (status == RunStatus::sealed) recorder_.sample(solver_);  // its last row: the last sound state
     } else if (status != RunStatus::interrupted) {
       recorder_.track_fill(solver_);
     }
@@ -354,6 +394,7 @@ class RunLoop {
   std::chrono::steady_clock::time_point last_checkpoint_wall_ = std::chrono::steady_clock::now();
   std::optional<double> fill_time_;
   std::string message_;
+  std::string unsound_problem_;  // what the failed health check found (empty while the state is sound)
   bool snapshot_written_ = false;  // by the last step
   int signal_ = 0;
 };

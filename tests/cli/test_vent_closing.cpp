@@ -116,6 +116,48 @@ TEST(VentClosing, DarcyCase1BottomVentClosingOnArrivalLetsTheLowerCornersFill) {
   EXPECT_EQ(bottom_nodes, 40);
 }
 
+// A velocity gate feeding a strip whose only vent closed early: the air trapped ahead of the front is
+// squeezed until it takes no more, and the run ends "sealed" (exit status 5, one line naming the vent
+// and the gate), never "diverged". Before the end the trapped air holds the gate up by Boyle's law.
+void expect_sealed(const std::string& solver) {
+  TempDir dir;
+  const fs::path out = dir.path() / "run";
+  const double L = 0.03, closed = 0.2, p_ambient = 101325.0;
+  const auto r = run_lcmsph({"run", (fs::path(LCMSPH_TEST_DATA) / "strip_short.toml").string(), "--out", out.string(),
+                             "--threads", "1", "--set", "simulation.solver=\"" + solver + "\"", "--set",
+                             "vent.outlet.close_at=" + std::to_string(closed), "--set", "simulation.fill_threshold=1.0",
+                             "--set", "simulation.end_time=0.6", "--set", "output.snapshots=false"});
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_EQ(r.output.find("diverged"), std::string::npos) << r.output;
+  const nlohmann::json s = summary_of(out);
+  ASSERT_EQ(s.at("status"), "sealed") << r.output;
+  const std::string message = s.at("message").get<std::string>();
+  EXPECT_NE(message.find("every vent is closed (the last, 'outlet', at 0.2"), std::string::npos) << message;
+  EXPECT_NE(message.find("gate 'inlet' still feeds 0.1 m/s"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  const Csv csv = read_csv(out / "timeseries.csv");
+  const double x0 = at_time(csv, "front_xmax_m", closed);
+  const std::size_t time = csv.column("time_s"), x = csv.column("front_xmax_m"), p = csv.column("p_inlet_Pa");
+  const std::vector<double>& last = csv.rows.back();
+  std::printf("[ vent closing ] %s sealed at %.4f s, front %.2f mm (closed with it at %.2f mm), gate %.3g Pa\n",
+              solver.c_str(), last[time], 1e3 * last[x], 1e3 * x0, last[p]);
+  EXPECT_GT(last[time], closed);
+  for (const std::vector<double>& row : csv.rows) {
+    if (std::isnan(row[x])) continue;  // no resin yet
+    EXPECT_LE(row[x], L + 1e-3) << "t = " << row[time];
+    if (row[time] <= closed + 0.02 || !(row[x] < L - 2e-3)) continue;
+    // The air of the strip beyond the front, compressed isothermally from L - x0: the gate carries at
+    // least its gauge pressure (plus the Darcy drop over the resin). Not in the last 2 mm, where the
+    // air is thinner than the kernel's support and the solvers no longer resolve it.
+    const double boyle = p_ambient * ((L - x0) / (L - row[x]) - 1.0);
+    EXPECT_GE(row[p], 0.9 * boyle) << "t = " << row[time] << ", front " << row[x];
+  }
+}
+
+TEST(VentClosing, WcsphVelocityGateIntoAStripWhoseOnlyVentClosedEndsSealed) { expect_sealed("wcsph"); }
+
+TEST(VentClosing, DarcyVelocityGateIntoAStripWhoseOnlyVentClosedEndsSealed) { expect_sealed("darcy"); }
+
 // Bad closing keys: one line naming the file, line and key, exit status 2.
 TEST(VentClosing, BadClosingKeysAreOneLineNamingTheKey) {
   TempDir dir;
