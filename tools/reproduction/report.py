@@ -215,7 +215,10 @@ def differences(rows: dict, details: dict) -> list[str]:
                "is run at 2 mm rather than 1 mm, with the Wendland C2 kernel (see Runs). Its lattice keeps "
                "nodes a quarter spacing off every vertical edge (the branch edges lie at half spacings), "
                "which is not mirror-symmetric about x = 4 cm: the left and right branches fill slightly "
-               "differently.")
+               "differently. Its walls are fitted to its edges (the first layer half a spacing behind each "
+               "face), and its filled fraction levels off at 98.5-98.8 % (after peaks of 99.1-99.8 %) with every node of the fill-time "
+               "map wetted, so its runs stop at their end time rather than at the 99.9 % they ask for; the "
+               "branch fill times below are read from the fill-time map.")
     out.append("- **The particle pressures are noisy.** Their RMS scatter about a smooth radial Darcy "
                "profile is about half the field's RMS (5.6 kPa against 12.3 kPa in case1_u005 at 1 s), "
                "which is what fails the pointwise resolution check, while the gate pressure (a mean over "
@@ -225,8 +228,12 @@ def differences(rows: dict, details: dict) -> list[str]:
                "this drag-dominated flow (median nearest-neighbour distance 0.75 dx, 15 % of them closer "
                "than dx/2; with Wendland C2 on the comb 7-11 %). Particle shifting (sph.shifting = 2, "
                "measured on the same case to 1 s) cuts the close pairs to 4.6 % but the scatter only to "
-               "5.1 kPa, so most of the noise is the density's; the Darcy-limit solver planned in issue 4, "
-               "which has no artificial compressibility, is the answer to it.")
+               "5.1 kPa, so most of the noise is the density's. The density filter (sph.density_filter = "
+               "\"mls\", off by default) removes it: measured on these two runs' cases, the scatter falls to "
+               "0.11 kPa, the pressure field's difference on the 2 mm grid to 3.3 % and the velocity's to "
+               "5.3 %. It is off by default because it lowers the outflow through the vents by 0.7-0.9 % of "
+               "the cavity ([numerics.md](../numerics.md), \"Pressure noise\"). The Darcy solver has no "
+               "artificial compressibility and no such noise.")
     fails = [c for section in rows.values() for c in section if c.result == FAIL]
     for c in fails:
         out.append(f"- **Check failed: {c.name}**: {c.value} (expected {c.expected}). "
