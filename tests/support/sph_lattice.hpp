@@ -69,4 +69,24 @@ struct Lattice {
   }
 };
 
+// rho0 +- amplitude on alternate nodes: the noise of a spacing's wavelength.
+inline void set_checkerboard(Lattice& L, double amplitude) {
+  for (std::size_t i = 0; i < L.P.size(); ++i) {
+    const long ix = std::lround(L.P.x[i] / dx), iy = std::lround(L.P.y[i] / dx);
+    L.P.rho[i] = rho0 + ((ix + iy) % 2 == 0 ? amplitude : -amplitude);
+  }
+}
+
+// s = eps~ / eps_bulk falling from 1 to 0.8 as across a smoothed porosity step at x = 1 cm, with the
+// intrinsic density uniform: rho* = s rho0 and m = rho* dx^2, as the solver sets them. Returns s.
+inline std::vector<double> set_smoothed_porosity_step(Lattice& L) {
+  std::vector<double> s(L.P.size());
+  for (std::size_t i = 0; i < L.P.size(); ++i) {
+    s[i] = 1.0 - 0.2 / (1.0 + std::exp(-(L.P.x[i] - 0.01) / 0.0015));
+    L.P.rho[i] = s[i] * rho0;
+    L.P.m[i] = s[i] * rho0 * dx * dx;
+  }
+  return s;
+}
+
 }  // namespace lcmsph::test_lattice

@@ -60,10 +60,7 @@ TEST_P(DensityFilterTerms, OneFilteringRemovesACheckerboard) {
   for (DensityFilter kind : {DensityFilter::shepard, DensityFilter::mls}) {
     Lattice L(GetParam());
     const double amplitude = 0.01;  // kg/m^3: 0.5 kPa at c_s = 230 m/s
-    for (std::size_t i = 0; i < L.P.size(); ++i) {
-      const long ix = std::lround(L.P.x[i] / dx), iy = std::lround(L.P.y[i] / dx);
-      L.P.rho[i] = rho0 + ((ix + iy) % 2 == 0 ? amplitude : -amplitude);
-    }
+    set_checkerboard(L, amplitude);
     filter(L, kind);
     for (std::size_t i : L.interior(L.reach)) EXPECT_LT(std::abs(L.P.rho[i] - rho0), 0.1 * amplitude) << i;
   }
@@ -71,13 +68,7 @@ TEST_P(DensityFilterTerms, OneFilteringRemovesACheckerboard) {
 
 TEST_P(DensityFilterTerms, OnlyTheResinChangesAndTheIntrinsicDensityIsWhatIsFiltered) {
   Lattice L(GetParam());
-  // s falling as across a smoothed porosity step, the intrinsic density uniform: rho* = s rho0.
-  std::vector<double> s(L.P.size());
-  for (std::size_t i = 0; i < L.P.size(); ++i) {
-    s[i] = 1.0 - 0.2 / (1.0 + std::exp(-(L.P.x[i] - 0.01) / 0.0015));
-    L.P.rho[i] = s[i] * rho0;
-    L.P.m[i] = s[i] * rho0 * dx * dx;
-  }
+  const std::vector<double> s = set_smoothed_porosity_step(L);
   const std::size_t wall = 0, inlet = 1;  // a corner particle as a wall, its neighbour as a gate buffer
   L.P.kind[wall] = ParticleKind::wall;
   L.P.kind[inlet] = ParticleKind::inlet;

@@ -62,10 +62,7 @@ TEST_P(ZonedTerms, DensityDiffusionVanishesForALinearDensityAndItsGradientIsExac
 TEST_P(ZonedTerms, DensityDiffusionDampsACheckerboardAndConservesTheDensityIntegral) {
   Lattice L(GetParam());
   const double amplitude = 0.01;  // kg/m^3: 0.5 kPa at c_s = 230 m/s
-  for (std::size_t i = 0; i < L.P.size(); ++i) {
-    const long ix = std::lround(L.P.x[i] / dx), iy = std::lround(L.P.y[i] / dx);
-    L.P.rho[i] = rho0 + ((ix + iy) % 2 == 0 ? amplitude : -amplitude);
-  }
+  set_checkerboard(L, amplitude);
   L.prepare();
   diffuse(L);
   double integral = 0.0, largest = 0.0;
@@ -90,14 +87,7 @@ TEST_P(ZonedTerms, DensityDiffusionDampsACheckerboardAndConservesTheDensityInteg
 
 TEST_P(ZonedTerms, DensityDiffusionActsOnTheIntrinsicDensityNotOnTheResinPerMixtureVolume) {
   Lattice L(GetParam());
-  // s = eps~ / eps_bulk falling as across a smoothed step, the intrinsic density uniform: rho* = s rho0
-  // and m = rho* dx^2, as the solver sets them.
-  std::vector<double> s(L.P.size());
-  for (std::size_t i = 0; i < L.P.size(); ++i) {
-    s[i] = 1.0 - 0.2 / (1.0 + std::exp(-(L.P.x[i] - 0.01) / 0.0015));
-    L.P.rho[i] = s[i] * rho0;
-    L.P.m[i] = s[i] * rho0 * dx * dx;
-  }
+  const std::vector<double> s = set_smoothed_porosity_step(L);
   // Read as an intrinsic density, the same rho* is diffused.
   L.prepare();
   diffuse(L);
