@@ -67,23 +67,33 @@ bool first_order_value(const Moments& m, double& value) {
 }  // namespace
 
 void filter_density(Particles& P, const NeighbourLists& lists, const PairKernels& K, double self_weight,
-                    DensityFilter filter, FlowFields& F) {
+                    DensityFilter filter, FlowFields& F, bool spare_front_band) {
   if (filter == DensityFilter::off) return;
   const std::size_t n = P.size();
   std::vector<double>& filtered = F.drho;  // scratch: the rates are recomputed before they are read
+  std::vector<std::uint8_t> full(n, 0);
 #pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const Moments m = support_moments(P, lists, K, self_weight, F, i);
     filtered[i] = P.rho[i];
     if (m.w < kFullSupport) continue;
+    full[i] = 1;
     double value = m.f / m.w;
     if (filter == DensityFilter::mls) first_order_value(m, value);
     filtered[i] = F.porous() ? value * F.porosity_scale[i] : value;
   }
 #pragma omp parallel for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.kind[i] == ParticleKind::resin) P.rho[i] = filtered[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    bool spare = !full[i];
+    if (spare_front_band && !spare)
+      for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1] && !spare; ++k) {
+        const std::uint32_t j = lists.indices[k];
+        spare = P.kind[j] == ParticleKind::resin && !full[j] && K.w[k] > 0.0;
+      }
+    if (!spare) P.rho[i] = filtered[i];
+  }
 }
 
 }  // namespace lcmsph

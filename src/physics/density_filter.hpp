@@ -24,8 +24,11 @@ namespace lcmsph {
 
 // Replaces P.rho of the resin by the filtered density; `kernels` hold W_ij for `lists` at the current
 // positions (or within a small fraction of a spacing of them), `self_weight` = W(0). The fields give
-// the porosity scale s (porous cases) and a scratch vector for the new densities.
+// the porosity scale s (porous cases) and a scratch vector for the new densities. A particle whose
+// support the front cuts is never filtered; with `spare_front_band` neither is one whose support
+// reaches such a particle: where a capillary force acts at the front (the CSF method), the density of
+// that band balances it, and a fit reaching into it breaks the balance (case 3 at -0.1 MPa diverged).
 void filter_density(Particles& particles, const NeighbourLists& lists, const PairKernels& kernels, double self_weight,
-                    DensityFilter filter, FlowFields& fields);
+                    DensityFilter filter, FlowFields& fields, bool spare_front_band = false);
 
 }  // namespace lcmsph

@@ -51,6 +51,7 @@ WcsphSolver::WcsphSolver(const Case& c)
   shifting_coefficient_ = c.sph.shifting;
   density_filter_ = c.sph.density_filter;
   density_filter_every_ = c.sph.density_filter_every;
+  front_force_ = front_jump;
 
   std::vector<double> velocities;
   for (const GateSpec& g : c.gates) velocities.push_back(g.velocity);
@@ -213,7 +214,7 @@ void WcsphSolver::step() {
   }
   // Kernels of the half step: the positions differ by |v| dt / 2, 1e-4 of a spacing.
   if ((steps_ + 1) % density_filter_every_ == 0)
-    filter_density(P, lists_, pair_kernels_, kernel_.value(0.0), density_filter_, fields_);
+    filter_density(P, lists_, pair_kernels_, kernel_.value(0.0), density_filter_, fields_, front_force_);
   double shift = 0.0;
   if (shifting_coefficient_ > 0.0) {
     // Gradient from the half-step kernels (positions differ by |v| dt / 2, 1e-4 of a spacing).

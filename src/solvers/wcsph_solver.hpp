@@ -66,6 +66,7 @@ class WcsphSolver final : public SolverCore {
   double density_diffusion_ = 0.0;  // delta h c_s of the density diffusion (0: off)
   DensityFilter density_filter_ = DensityFilter::off;  // physics/density_filter.hpp
   int density_filter_every_ = 30;                      // steps between two filterings
+  bool front_force_ = false;  // a capillary force acts at the front (CSF): the filter spares its band
   double ordering_pressure_ = 0.0;  // p_b of the consistent pressure gradient (zoned porosity)
   bool consistent_gradient_ = false;  // zoned porosity, no capillary jump at the front
   std::unique_ptr<GateInflow> inflow_;

@@ -3,6 +3,7 @@
 //   the zeroth order (Shepard) pulls it towards the interior's; both keep it in the interior;
 //   one filtering removes a checkerboard (the noise of a spacing's wavelength that the symmetric
 //   pressure gradient does not see) to under a tenth;
+//   with a force at the front (CSF), the particles within a support of a cut support are left alone;
 //   only the resin is changed, and it acts on the intrinsic density rho* / s.
 #include <gtest/gtest.h>
 
@@ -64,6 +65,31 @@ TEST_P(DensityFilterTerms, OneFilteringRemovesACheckerboard) {
     filter(L, kind);
     for (std::size_t i : L.interior(L.reach)) EXPECT_LT(std::abs(L.P.rho[i] - rho0), 0.1 * amplitude) << i;
   }
+}
+
+TEST_P(DensityFilterTerms, WithAForceAtTheFrontTheBandWithinASupportOfACutSupportIsSpared) {
+  // The CSF force acts on the particles whose support the front cuts; their density profile balances
+  // it. A filtered particle whose fit reached into that band broke the balance every 30 steps (case 3
+  // with the literal CSF force at -0.1 MPa diverged at 0.12 s).
+  const double amplitude = 0.01;
+  Lattice spared(GetParam()), plain(GetParam());
+  for (Lattice* L : {&spared, &plain}) {
+    set_checkerboard(*L, amplitude);
+    L->prepare();
+  }
+  const std::vector<double> before = spared.P.rho;
+  filter_density(spared.P, spared.lists, spared.pairs, spared.kernel.value(0.0), DensityFilter::mls, spared.F, true);
+  filter_density(plain.P, plain.lists, plain.pairs, plain.kernel.value(0.0), DensityFilter::mls, plain.F, false);
+  const std::vector<std::size_t> deep = spared.interior(2 * spared.reach + 1);
+  for (std::size_t i : deep) EXPECT_LT(std::abs(spared.P.rho[i] - rho0), 0.1 * amplitude) << i;
+  std::size_t kept_in_the_band = 0;  // full supports (the plain filter changes them) next to a cut one
+  for (std::size_t i = 0; i < spared.P.size(); ++i)
+    kept_in_the_band += plain.P.rho[i] != before[i] && spared.P.rho[i] == before[i];
+  EXPECT_GT(kept_in_the_band, 0u);
+  for (std::size_t i = 0; i < spared.P.size(); ++i)  // what it changes, it changes as the plain filter does
+    if (spared.P.rho[i] != before[i]) {
+      EXPECT_EQ(spared.P.rho[i], plain.P.rho[i]) << i;
+    }
 }
 
 TEST_P(DensityFilterTerms, OnlyTheResinChangesAndTheIntrinsicDensityIsWhatIsFiltered) {
