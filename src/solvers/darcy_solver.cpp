@@ -101,11 +101,43 @@ double DarcySolver::front_speed() const {
   return std::sqrt(speed2);
 }
 
-// dt = C h / max(|v|front, |v|max / 2): the front moves at most C h per step, where the free surface
-// is found again; the interior, which runs faster where the flow converges on a gate, at most 2 C h.
-// In 1D the front is the fastest and this is C h / |v|max; in case 1 it halves the steps (at 1 mm the
-// gate pressure stays within 0.7 % of the finite-volume oracle); C = 0.5 everywhere instead let the
-// 1D front run 2-3 % ahead.
+// The largest resin speed farther than a support from the ends of every gate that ends inside an edge.
+// Where such a gate meets the wall that continues its line the flow turns round the end and its speed is
+// singular: in case 1 (U = 50 mm/s) it grows 81 -> 98 -> 105 mm/s from 1 to 0.5 to 0.25 mm, and held to
+// 2 C h it made the steps to 99 % grow 2.36x per halving of dx (416, 981, 2,272); left out, 311, 686,
+// 1,532, the fill times within 1 % of before. A gate that ends at a corner (a strip's) has no such end.
+double DarcySolver::speed_away_from_gate_ends() const {
+  const Particles& P = particles_;
+  const double tolerance2 = 1e-6 * derived_.model.spacing * derived_.model.spacing;
+  auto at_a_vertex = [&](Vec2 e) {
+    auto in = [&](const Polygon& polygon) {
+      return std::any_of(polygon.points.begin(), polygon.points.end(), [&](Vec2 v) { return dot(v - e, v - e) < tolerance2; });
+    };
+    return in(mold_.outline()) || std::any_of(mold_.polygon_holes().begin(), mold_.polygon_holes().end(), in);
+  };
+  std::vector<Vec2> ends;
+  for (const Opening& g : mold_.gates())
+    if (!g.is_circle())
+      for (Vec2 e : {g.from, g.to})
+        if (!at_a_vertex(e)) ends.push_back(e);
+  const double reach2 = kernel_.support() * kernel_.support();
+  double speed2 = 0.0;
+  const std::size_t n = P.size();
+#pragma omp parallel for schedule(static, 256) reduction(max : speed2)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != ParticleKind::resin) continue;
+    const Vec2 x{P.x[i], P.y[i]};
+    if (std::any_of(ends.begin(), ends.end(), [&](Vec2 e) { return dot(x - e, x - e) < reach2; })) continue;
+    speed2 = std::max(speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
+  }
+  return std::sqrt(speed2);
+}
+
+// dt = C h / max(|v|front, |v|interior / 2): the front moves at most C h per step, where the free surface
+// is found again; the interior, which runs faster where the flow converges on a gate, at most 2 C h
+// (but beside a gate's ends, above). In 1D the front is the fastest and this is C h / |v|max; in case 1
+// it halves the steps (at 1 mm the gate pressure stays within 0.7 % of the finite-volume oracle); C = 0.5
+// everywhere instead let the 1D front run 2-3 % ahead.
 double DarcySolver::next_time_step(double max_speed, double max_front_speed) const {
   double speed = std::max(max_front_speed, 0.5 * std::max(max_speed, gates_.max_velocity()));
   // Gates that open, close or ramp later: the step must not outrun the schedule (a gate ramping up
@@ -137,11 +169,11 @@ void DarcySolver::step() {
   }
   place_surface_ghosts();
   find_pairs();
-  const double max_speed = solve_velocities();
+  solve_velocities();
   {
     ScopedPhase timer(phase_times_, "move");
     mark_front();
-    dt_ = next_time_step(max_speed, front_speed());
+    dt_ = next_time_step(speed_away_from_gate_ends(), front_speed());
     const ModelParameters& model = derived_.model;
     if (shifting_ > 0.0)
       shift_darcy_particles(P, lists_, pair_kernels_, shifting_, kernel_.h(), dt_,
@@ -200,20 +232,18 @@ void DarcySolver::find_pairs() {
 }
 
 // The pressure and the velocities from its gradient (the first step iterates the ghosts' gradients in
-// from rest); returns the largest speed.
-double DarcySolver::solve_velocities() {
+// from rest).
+void DarcySolver::solve_velocities() {
   const ModelParameters& model = derived_.model;
   const Vec2 rho_g = model.rest_density * model.gravity;
-  double max_speed = 0.0;
   const int iterations = first_solve_ ? kFirstSolveIterations : 1;
   for (int it = 0; it < iterations; ++it) {
     solve_pressure(it == iterations - 1);
     ScopedPhase timer(phase_times_, "velocity");
-    max_speed = darcy_velocities(particles_, lists_, pair_kernels_, preform_fields_.mobility_tensor,
-                                 preform_fields_.porosity, rho_g, gradient_x_, gradient_y_);
+    darcy_velocities(particles_, lists_, pair_kernels_, preform_fields_.mobility_tensor, preform_fields_.porosity,
+                     rho_g, gradient_x_, gradient_y_);
   }
   first_solve_ = false;
-  return max_speed;
 }
 
 void DarcySolver::move_particles(double dt) {

@@ -49,7 +49,7 @@ class DarcySolver final : public SolverCore {
  private:
   void place_surface_ghosts();
   void find_pairs();
-  double solve_velocities();
+  void solve_velocities();
   // With the ghosts in place and the lists built; with_density_correction: the density correction's
   // potential too (same matrix), for correct_density after the move.
   void solve_pressure(bool with_density_correction);
@@ -67,6 +67,7 @@ class DarcySolver final : public SolverCore {
   double next_time_step(double max_speed, double max_front_speed) const;
   void mark_front();  // at_front_: resin with the unwetted cavity in its support
   double front_speed() const;
+  double speed_away_from_gate_ends() const;  // the interior's speed that limits the step
   void move_particles(double dt);
   void handle_inflow_outflow();
   void vent_closed(std::size_t vent, const Mold& open) override;
