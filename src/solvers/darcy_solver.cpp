@@ -32,6 +32,7 @@ DarcySolver::DarcySolver(const Case& c)
   const double dx = model.spacing;
   capillary_pressure_ = model.capillary_pressure;
   courant_ = c.darcy.courant;
+  gate_ends_inside_edges_ = gate_ends_inside_edges();
   scheduled_gates_ = !gates_are_constant(c.gates);
   shifting_ = c.darcy.shifting;
   max_time_step_ = c.darcy.max_time_step;
@@ -106,8 +107,7 @@ double DarcySolver::front_speed() const {
 // singular: in case 1 (U = 50 mm/s) it grows 81 -> 98 -> 105 mm/s from 1 to 0.5 to 0.25 mm, and held to
 // 2 C h it made the steps to 99 % grow 2.36x per halving of dx (416, 981, 2,272); left out, 311, 686,
 // 1,532, the fill times within 1 % of before. A gate that ends at a corner (a strip's) has no such end.
-double DarcySolver::speed_away_from_gate_ends() const {
-  const Particles& P = particles_;
+std::vector<Vec2> DarcySolver::gate_ends_inside_edges() const {
   const double tolerance2 = 1e-6 * derived_.model.spacing * derived_.model.spacing;
   auto at_a_vertex = [&](Vec2 e) {
     auto in = [&](const Polygon& polygon) {
@@ -120,6 +120,12 @@ double DarcySolver::speed_away_from_gate_ends() const {
     if (!g.is_circle())
       for (Vec2 e : {g.from, g.to})
         if (!at_a_vertex(e)) ends.push_back(e);
+  return ends;
+}
+
+double DarcySolver::speed_away_from_gate_ends() const {
+  const Particles& P = particles_;
+  const std::vector<Vec2>& ends = gate_ends_inside_edges_;
   const double reach2 = kernel_.support() * kernel_.support();
   double speed2 = 0.0;
   const std::size_t n = P.size();
@@ -138,8 +144,8 @@ double DarcySolver::speed_away_from_gate_ends() const {
 // (but beside a gate's ends, above). In 1D the front is the fastest and this is C h / |v|max; in case 1
 // it halves the steps (at 1 mm the gate pressure stays within 0.7 % of the finite-volume oracle); C = 0.5
 // everywhere instead let the 1D front run 2-3 % ahead.
-double DarcySolver::next_time_step(double max_speed, double max_front_speed) const {
-  double speed = std::max(max_front_speed, 0.5 * std::max(max_speed, gates_.max_velocity()));
+double DarcySolver::next_time_step(double interior_speed, double max_front_speed) const {
+  double speed = std::max(max_front_speed, 0.5 * std::max(interior_speed, gates_.max_velocity()));
   // Gates that open, close or ramp later: the step must not outrun the schedule (a gate ramping up
   // from rest would otherwise be stepped over in one step to the end time).
   if (scheduled_gates_) speed = std::max(speed, 0.5 * derived_.max_gate_velocity);
