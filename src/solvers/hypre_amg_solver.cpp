@@ -10,6 +10,7 @@
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -116,11 +117,73 @@ HYPRE_Solver make_amg_preconditioner() {
   return amg;
 }
 
+// hypre on one thread. Debian's hypre is built with OpenMP, and on this project's 2-core machine its
+// threads cost more than they give: case 1 at 0.25 mm to 0.5 s, the pressure solves take 3.26 s on one
+// thread and 3.90 s on two (3.41 s with OMP_WAIT_POLICY=passive). The second core solves the other
+// system (solve_two). Inside a parallel region hypre's own regions are one thread already.
+class OneHypreThread {
+ public:
+  OneHypreThread() : saved_(omp_get_max_threads()) { omp_set_num_threads(1); }
+  ~OneHypreThread() { omp_set_num_threads(saved_); }
+  OneHypreThread(const OneHypreThread&) = delete;
+  OneHypreThread& operator=(const OneHypreThread&) = delete;
+
+ private:
+  int saved_;
+};
+
 class HypreAmgSolver final : public PressureLinearSolver {
  public:
   explicit HypreAmgSolver(double tolerance) : tolerance_(tolerance) { ensure_mpi_and_hypre(); }
 
   LinearSolveReport solve(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out) override {
+    return solve_to(A_in, b_in, x_out, tolerance_);
+  }
+
+  // The pressure and the density correction's systems share their matrix, but one hierarchy cannot
+  // serve two solves at once (its work vectors are its own): on two threads each gets its own setup,
+  // and the two solves run side by side.
+  std::pair<LinearSolveReport, LinearSolveReport> solve_two(const SparseMatrixRM& A, const Eigen::VectorXd& b,
+                                                            Eigen::VectorXd& x, const Eigen::VectorXd& b2,
+                                                            Eigen::VectorXd& x2, double tolerance2) override {
+    if (omp_get_max_threads() < 2 || omp_in_parallel()) return PressureLinearSolver::solve_two(A, b, x, b2, x2, tolerance2);
+    if (!second_) second_ = std::make_unique<HypreAmgSolver>(tolerance2);
+    LinearSolveReport first, second;
+#pragma omp parallel sections num_threads(2)
+    {
+#pragma omp section
+      first = solve_to(A, b, x, tolerance_);
+#pragma omp section
+      second = second_->solve_to(A, b2, x2, tolerance2);
+    }
+    return {first, second};
+  }
+
+  LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
+    if (!last_ || b.size() != matrix_->rows())
+      throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
+    LinearSolveReport report;
+    report.method = name();
+    const int n = static_cast<int>(b.size());
+    if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+    if (b.norm() == 0.0) {
+      x.setZero();
+      report.converged = true;
+      return report;
+    }
+    const OneHypreThread one_thread;
+    HYPRE_IJVectorSetValues(last_->b, n, indices_.data(), b.data());
+    HYPRE_IJVectorSetValues(last_->x, n, indices_.data(), x.data());
+    HYPRE_PCGSetTol(last_->pcg, tolerance);
+    return finish_solve(b, x, tolerance, report);  // no setup: the hierarchy of the last matrix
+  }
+
+  std::string name() const override { return "amg-pcg"; }
+
+ private:
+  LinearSolveReport solve_to(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out,
+                             double tolerance) {
+    const OneHypreThread one_thread;
     if (A_in.rows() != A_in.cols() || b_in.size() != A_in.rows())
       throw std::invalid_argument("linear solve: A must be square and b the size of A");
     LinearSolveReport report;
@@ -164,7 +227,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
 
     h.amg = make_amg_preconditioner();
     HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &h.pcg);
-    HYPRE_PCGSetTol(h.pcg, tolerance_);
+    HYPRE_PCGSetTol(h.pcg, tolerance);
     HYPRE_PCGSetTwoNorm(h.pcg, 1);  // stop on |r|_2 / |b|_2, the residual we report
     HYPRE_PCGSetRecomputeResidual(h.pcg, 1);  // check it on the true residual, not the recursive one
     HYPRE_PCGSetMaxIter(h.pcg, 1000);
@@ -172,28 +235,8 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                         reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
     HYPRE_ParCSRPCGSetup(h.pcg, A_par_, b_par_, x_par_);
-    return finish_solve(b_in, x_out, tolerance_, report);
+    return finish_solve(b_in, x_out, tolerance, report);
   }
-
-  LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
-    if (!last_ || b.size() != matrix_->rows())
-      throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
-    LinearSolveReport report;
-    report.method = name();
-    const int n = static_cast<int>(b.size());
-    if (x.size() != n) x = Eigen::VectorXd::Zero(n);
-    if (b.norm() == 0.0) {
-      x.setZero();
-      report.converged = true;
-      return report;
-    }
-    HYPRE_IJVectorSetValues(last_->b, n, indices_.data(), b.data());
-    HYPRE_IJVectorSetValues(last_->x, n, indices_.data(), x.data());
-    HYPRE_PCGSetTol(last_->pcg, tolerance);
-    return finish_solve(b, x, tolerance, report);  // no setup: the hierarchy of the last matrix
-  }
-
-  std::string name() const override { return "amg-pcg"; }
 
  private:
   LinearSolveReport finish_solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
@@ -212,6 +255,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
   double tolerance_;
+  std::unique_ptr<HypreAmgSolver> second_;  // solve_two's second system, on its own hierarchy
   // The objects of the last solve, kept for solve_again (destroyed by the next solve or with us).
   std::unique_ptr<HypreObjects> last_;
   const SparseMatrixRM* matrix_ = nullptr;
