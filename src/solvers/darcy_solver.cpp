@@ -102,12 +102,16 @@ double DarcySolver::front_speed() const {
   return std::sqrt(speed2);
 }
 
-// The largest resin speed farther than a support from the ends of every gate that ends inside an edge.
-// Where such a gate meets the wall that continues its line the flow turns round the end and its speed is
-// singular: in case 1 (U = 50 mm/s) it grows 81 -> 98 -> 105 mm/s from 1 to 0.5 to 0.25 mm, and held to
-// 2 C h it made the steps to 99 % grow 2.36x per halving of dx (416, 981, 2,272); left out, 311, 686,
-// 1,532, the fill times within 1 % of before. A gate that ends at a corner (a strip's) has no such end.
-std::vector<Vec2> DarcySolver::gate_ends_inside_edges() const {
+// The ends of the gates that end inside an edge, each with the disc around it that the interior's speed
+// limit leaves out. Where such a gate meets the wall that continues its line the flux jumps, the flow
+// turns round the end and its speed is singular, growing as log(1/r): in case 1 (U = 50 mm/s) the
+// largest resin speed is 81 -> 98 -> 105 mm/s at 1, 0.5, 0.25 mm. Held to 2 C h it made the steps to
+// 99 % grow 2.36x per halving of dx (416, 981, 2,272). A disc of one support left out shrinks with dx,
+// and the speed on its rim still grows as log(1/dx) (steps 311, 686, 1,532: 2.2x per halving). The disc
+// is therefore a size of the flow, an eighth of the gate's width, or a support where that is larger:
+// 311, 609, 1,233 steps (1.96x, 2.02x), the fill times at 90 and 95 % within 0.5 % of before. A gate
+// that ends at a corner (a strip's) has no such end.
+std::vector<DarcySolver::GateEnd> DarcySolver::gate_ends_inside_edges() const {
   const double tolerance2 = 1e-6 * derived_.model.spacing * derived_.model.spacing;
   auto at_a_vertex = [&](Vec2 e) {
     auto in = [&](const Polygon& polygon) {
@@ -115,25 +119,27 @@ std::vector<Vec2> DarcySolver::gate_ends_inside_edges() const {
     };
     return in(mold_.outline()) || std::any_of(mold_.polygon_holes().begin(), mold_.polygon_holes().end(), in);
   };
-  std::vector<Vec2> ends;
-  for (const Opening& g : mold_.gates())
-    if (!g.is_circle())
-      for (Vec2 e : {g.from, g.to})
-        if (!at_a_vertex(e)) ends.push_back(e);
+  std::vector<GateEnd> ends;
+  for (const Opening& g : mold_.gates()) {
+    if (g.is_circle()) continue;
+    const double reach = std::max(kernel_.support(), 0.125 * g.width);
+    for (Vec2 e : {g.from, g.to})
+      if (!at_a_vertex(e)) ends.push_back({e, reach * reach});
+  }
   return ends;
 }
 
+// The largest resin speed outside the discs round the gates' ends (gate_ends_inside_edges).
 double DarcySolver::speed_away_from_gate_ends() const {
   const Particles& P = particles_;
-  const std::vector<Vec2>& ends = gate_ends_inside_edges_;
-  const double reach2 = kernel_.support() * kernel_.support();
+  const std::vector<GateEnd>& ends = gate_ends_inside_edges_;
   double speed2 = 0.0;
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static, 256) reduction(max : speed2)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const Vec2 x{P.x[i], P.y[i]};
-    if (std::any_of(ends.begin(), ends.end(), [&](Vec2 e) { return dot(x - e, x - e) < reach2; })) continue;
+    if (std::any_of(ends.begin(), ends.end(), [&](const GateEnd& e) { return dot(x - e.at, x - e.at) < e.reach2; })) continue;
     speed2 = std::max(speed2, P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i]);
   }
   return std::sqrt(speed2);

@@ -67,7 +67,11 @@ class DarcySolver final : public SolverCore {
   double next_time_step(double interior_speed, double max_front_speed) const;
   void mark_front();  // at_front_: resin with the unwetted cavity in its support
   double front_speed() const;
-  std::vector<Vec2> gate_ends_inside_edges() const;  // outline gates' ends not at a vertex
+  struct GateEnd {
+    Vec2 at;
+    double reach2;  // the square of the radius of the disc round it that next_time_step leaves out
+  };
+  std::vector<GateEnd> gate_ends_inside_edges() const;  // outline gates' ends not at a vertex
   double speed_away_from_gate_ends() const;  // the interior's speed that limits the step
   void move_particles(double dt);
   void handle_inflow_outflow();
@@ -113,7 +117,7 @@ class DarcySolver final : public SolverCore {
 
   double capillary_pressure_ = 0.0;
   double courant_ = 0.25, shifting_ = 0.0, end_time_ = 0.0;
-  std::vector<Vec2> gate_ends_inside_edges_;  // where the flow's speed is singular (next_time_step)
+  std::vector<GateEnd> gate_ends_inside_edges_;  // where the flow's speed is singular (next_time_step)
   std::optional<double> max_time_step_;
   long long solves_ = 0, iterations_ = 0, density_iterations_ = 0;
   bool first_solve_ = true;

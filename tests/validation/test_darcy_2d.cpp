@@ -161,3 +161,31 @@ TEST(DarcyCase1, GatePressureAndFillTimesMatchTheFiniteVolumeOracle) {
 }
 
 }  // namespace
+
+namespace {
+
+// The Courant step's cost as the spacing halves: case 1 to 0.5 s at 0.5 and 0.25 mm. The front moves at
+// most C h a step, so a converged flow takes twice the steps; a step held by a speed that grows as the
+// spacing shrinks (the log-singular flow round a gate's end inside an edge, left out within an eighth of
+// the gate's width) takes more: with the disc of a support left out it was 98 -> 207 (2.11x).
+long long steps_to(double spacing, double end_time) {
+  Case c = example("darcy/case1_single_gate.toml");
+  c.sph.spacing = spacing;
+  c.simulation.end_time = end_time;
+  DarcySolver s(c);
+  while (s.time() < end_time - 1e-12) {
+    s.step();
+    EXPECT_EQ(s.check_health(0.0), "");
+  }
+  return s.steps();
+}
+
+TEST(DarcyCase1, StepsGrowAsOneOverTheSpacing) {
+  const long long coarse = steps_to(5e-4, 0.5), fine = steps_to(2.5e-4, 0.5);
+  std::printf("[ case 1 ] steps to 0.5 s: %lld at 0.5 mm, %lld at 0.25 mm (%.3fx)\n", coarse, fine,
+              static_cast<double>(fine) / coarse);
+  EXPECT_LE(fine, 2.05 * coarse);
+  EXPECT_GE(fine, 1.9 * coarse);  // and not fewer: the front's limit C h still holds
+}
+
+}  // namespace
