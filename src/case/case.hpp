@@ -153,7 +153,7 @@ enum class LinearSolverKind { automatic, cg, amg };  // automatic: CG below ~20,
 struct DarcySettings {
   double courant = 0.25;                   // C of dt = C h / |v|max
   LinearSolverKind linear_solver = LinearSolverKind::automatic;
-  double tolerance = 1e-8;                 // relative residual of the pressure solve
+  double tolerance = 1e-6;                 // relative residual of the pressure solve (docs/darcy-solver.md)
   double shifting = 2.0;                   // A of the particle shifting; 0: off
   std::optional<double> max_time_step;     // s; none: only the Courant limit
 };

@@ -594,7 +594,7 @@ TEST(CaseLoader, DarcyTableDefaults) {
   EXPECT_EQ(c.simulation.solver, SolverKind::darcy);
   EXPECT_EQ(c.darcy.courant, 0.25);
   EXPECT_EQ(c.darcy.linear_solver, LinearSolverKind::automatic);
-  EXPECT_EQ(c.darcy.tolerance, 1e-8);
+  EXPECT_EQ(c.darcy.tolerance, 1e-6);
   EXPECT_EQ(c.darcy.shifting, 2.0);
   EXPECT_FALSE(c.darcy.max_time_step.has_value());
   EXPECT_EQ(c.gates.at(0).drive, GateDrive::velocity);
