@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Math functions need not set errno (nothing reads it): without this a sqrt keeps a branch to the
+# library call for negative arguments, and no loop that takes a square root vectorises.
+add_compile_options(-fno-math-errno)
 option(LCMSPH_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 if(LCMSPH_NATIVE)
   add_compile_options(-march=native)

@@ -23,8 +23,14 @@ class Kernel {
 
   // W(r) and dW/dr / r together, for r < support (the inner loop of every force evaluation).
   void value_and_gradient_factor(double r, double& w, double& factor) const {
+    if (type_ == KernelType::quartic) value_and_gradient_factor_of<KernelType::quartic>(r, w, factor);
+    else value_and_gradient_factor_of<KernelType::wendland_c2>(r, w, factor);
+  }
+  // The same for a type known where the loop is written: no branch inside it, so that it vectorises.
+  template <KernelType type>
+  void value_and_gradient_factor_of(double r, double& w, double& factor) const {
     const double s = r * inv_h_;
-    if (type_ == KernelType::quartic) {
+    if constexpr (type == KernelType::quartic) {
       w = alpha_ * (2.0 / 3.0 + s * s * (-9.0 / 8.0 + s * (19.0 / 24.0 - 5.0 / 32.0 * s)));
       factor = alpha_ * inv_h_ * inv_h_ * (-9.0 / 4.0 + s * (19.0 / 8.0 - 5.0 / 8.0 * s));  // dW/dr / r
     } else {

@@ -4,6 +4,48 @@
 
 namespace lcmsph {
 
+namespace {
+
+// Branch-free over a particle's list (a pair beyond the support, or a particle's own, gets zeros) and
+// written for one kernel type, so that the compiler runs it in SIMD lanes: the offsets are gathered
+// first into the gradient arrays, then turned into W and grad W in place.
+template <KernelType type>
+void fill_pair_kernels(const Particles& particles, const NeighbourLists& lists, const Kernel& kernel, PairKernels& out) {
+  const std::size_t n = particles.size();
+  const double support = kernel.support(), support2 = support * support;
+  const double* __restrict x = particles.x.data();
+  const double* __restrict y = particles.y.data();
+  const std::uint32_t* __restrict indices = lists.indices.data();
+  const Kernel local = kernel;  // a copy the stores below cannot alias
+  double* __restrict w_out = out.w.data();
+  double* __restrict gx_out = out.grad_x.data();
+  double* __restrict gy_out = out.grad_y.data();
+#pragma omp for schedule(static, 64)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i];
+    const std::uint32_t begin = lists.offsets[i], end = lists.offsets[i + 1];
+    for (std::size_t k = begin; k < end; ++k) {  // the gather, on its own (it does not vectorise here)
+      const std::uint32_t j = indices[k];
+      gx_out[k] = xi - x[j];
+      gy_out[k] = yi - y[j];
+    }
+#pragma omp simd
+    for (std::size_t k = begin; k < end; ++k) {
+      const double dx = gx_out[k], dy = gy_out[k];
+      const double r2 = dx * dx + dy * dy;
+      const bool inside = (r2 < support2) & (r2 > 0.0);
+      double w, f;
+      local.value_and_gradient_factor_of<type>(std::sqrt(r2), w, f);
+      w_out[k] = inside ? w : 0.0;
+      f = inside ? f : 0.0;
+      gx_out[k] = f * dx;
+      gy_out[k] = f * dy;
+    }
+  }
+}
+
+}  // namespace
+
 void compute_pair_kernels(const Particles& particles, const NeighbourLists& lists, const Kernel& kernel,
                           PairKernels& out) {
   const std::size_t npairs = lists.pairs();
@@ -13,29 +55,8 @@ void compute_pair_kernels(const Particles& particles, const NeighbourLists& list
     out.grad_x.resize(npairs);
     out.grad_y.resize(npairs);
   }  // implicit barrier: every thread sees the sized arrays
-  const std::size_t n = particles.size();
-  const double support = kernel.support(), support2 = support * support;
-  const double* x = particles.x.data();
-  const double* y = particles.y.data();
-#pragma omp for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists.indices[k];
-      const double dx = x[i] - x[j], dy = y[i] - y[j];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= support2 || r2 == 0.0) {
-        out.w[k] = 0.0;
-        out.grad_x[k] = 0.0;
-        out.grad_y[k] = 0.0;
-        continue;
-      }
-      double w, f;
-      kernel.value_and_gradient_factor(std::sqrt(r2), w, f);
-      out.w[k] = w;
-      out.grad_x[k] = f * dx;
-      out.grad_y[k] = f * dy;
-    }
-  }
+  if (kernel.type() == KernelType::quartic) fill_pair_kernels<KernelType::quartic>(particles, lists, kernel, out);
+  else fill_pair_kernels<KernelType::wendland_c2>(particles, lists, kernel, out);
 }
 
 }  // namespace lcmsph
