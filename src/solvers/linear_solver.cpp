@@ -6,6 +6,7 @@
 #include <cmath>
 #include <omp.h>
 #include <stdexcept>
+#include <utility>
 
 #include "solvers/zero_fill_cholesky.hpp"
 
@@ -18,9 +19,12 @@ std::unique_ptr<PressureLinearSolver> make_hypre_amg_solver(double tolerance);
 
 namespace {
 
-// Above this many unknowns AMG's O(n) iteration count beats CG's O(sqrt n) growth (see the
-// measurements in the commit that added this file).
-constexpr std::size_t automatic_amg_threshold = 20000;
+// Above this many unknowns AMG's O(n) iteration count beats CG's O(sqrt n) growth. Chosen per solve:
+// a filling run's system grows from a few rows to the full mold's. Measured on two threads (issue 20):
+// case 1 at 0.25 mm, 17,000 particles at most, CG 16 % faster; to the full fill (39,000) AMG 136 s
+// against CG's 167 s; the panel at 4 mm (33,000 when full, 17,600 on average) CG 48.9 s against AMG
+// from the start 54.3 s.
+constexpr std::size_t automatic_amg_threshold = 25000;
 
 // Generous: CG with a good preconditioner needs O(sqrt n) iterations on a 2D Laplacian.
 int max_cg_iterations(Eigen::Index n) { return static_cast<int>(10.0 * std::sqrt(double(n)) + 1000.0); }
@@ -124,6 +128,36 @@ class EigenCgSolver final : public PressureLinearSolver {
   const SparseMatrixRM* matrix_ = nullptr;  // the last matrix (the caller's)
 };
 
+// "auto": the incomplete Cholesky CG for systems up to automatic_amg_threshold unknowns, AMG above;
+// solve_again goes to the one that solved last.
+class AutomaticSolver final : public PressureLinearSolver {
+ public:
+  AutomaticSolver(std::unique_ptr<PressureLinearSolver> small, std::unique_ptr<PressureLinearSolver> large)
+      : small_(std::move(small)), large_(std::move(large)) {}
+
+  LinearSolveReport solve(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    return pick(A).solve(A, b, x);
+  }
+  std::pair<LinearSolveReport, LinearSolveReport> solve_two(const SparseMatrixRM& A, const Eigen::VectorXd& b,
+                                                            Eigen::VectorXd& x, const Eigen::VectorXd& b2,
+                                                            Eigen::VectorXd& x2, double tolerance2) override {
+    return pick(A).solve_two(A, b, x, b2, x2, tolerance2);
+  }
+  LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
+    if (last_ == nullptr) throw std::invalid_argument("linear solve_again: no matrix was solved before");
+    return last_->solve_again(b, x, tolerance);
+  }
+  std::string name() const override { return small_->name() + " / " + large_->name(); }
+
+ private:
+  PressureLinearSolver& pick(const SparseMatrixRM& A) {
+    last_ = static_cast<std::size_t>(A.rows()) > automatic_amg_threshold ? large_.get() : small_.get();
+    return *last_;
+  }
+  std::unique_ptr<PressureLinearSolver> small_, large_;
+  PressureLinearSolver* last_ = nullptr;
+};
+
 }  // namespace
 
 bool amg_available() {
@@ -138,10 +172,13 @@ std::unique_ptr<PressureLinearSolver> make_linear_solver(LinearSolverKind kind, 
                                                          std::size_t unknowns) {
   if (!(tolerance > 0.0 && tolerance < 1.0))
     throw std::invalid_argument("linear solver tolerance must be in (0, 1)");
+  // "auto" for a mold that never outgrows CG is CG alone.
   const bool use_amg = kind == LinearSolverKind::amg ||
                        (kind == LinearSolverKind::automatic && amg_available() && unknowns > automatic_amg_threshold);
   if (!use_amg) return std::make_unique<EigenCgSolver>(tolerance);
 #ifdef LCMSPH_HAVE_HYPRE
+  if (kind == LinearSolverKind::automatic)
+    return std::make_unique<AutomaticSolver>(std::make_unique<EigenCgSolver>(tolerance), detail::make_hypre_amg_solver(tolerance));
   return detail::make_hypre_amg_solver(tolerance);
 #else
   throw std::runtime_error(

@@ -43,7 +43,8 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
   virtual std::string name() const = 0;
 };
 
-// tolerance: relative residual target. automatic: AMG (if built with hypre) when unknowns > 20000, else CG.
+// tolerance: relative residual target. automatic: CG where `unknowns` (the largest system expected)
+// stays at most 25,000; else, built with hypre, CG for each system up to 25,000 unknowns and AMG above.
 // Throws std::runtime_error with a clear one-line message if kind == amg and hypre is not available.
 std::unique_ptr<PressureLinearSolver> make_linear_solver(LinearSolverKind kind, double tolerance, std::size_t unknowns);
 bool amg_available();  // true when built with hypre

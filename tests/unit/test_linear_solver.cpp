@@ -181,8 +181,29 @@ TEST(LinearSolver, UnreachableToleranceReportsNotConvergedInsteadOfThrowing) {
 TEST(LinearSolver, AutomaticPicksCgForSmallAndAmgForLargeSystems) {
   EXPECT_EQ(make_linear_solver(LinearSolverKind::automatic, 1e-8, 5000)->name(), "cg+ic");
   EXPECT_EQ(make_linear_solver(LinearSolverKind::automatic, 1e-8, 200000)->name(),
-            amg_available() ? "amg-pcg" : "cg+ic");
+            amg_available() ? "cg+ic / amg-pcg" : "cg+ic");
   EXPECT_EQ(make_linear_solver(LinearSolverKind::cg, 1e-8, 200000)->name(), "cg+ic");
+}
+
+// A filling run's system grows: "auto" for a large mold picks per solve, CG up to 25,000 unknowns and
+// AMG above, and solve_again goes to the one that solved last.
+TEST(LinearSolver, AutomaticChoosesBySizeOfEachSystem) {
+  if (!amg_available()) GTEST_SKIP() << "built without hypre";
+  auto solver = make_linear_solver(LinearSolverKind::automatic, 1e-10, 200000);
+  for (int side : {40, 170}) {  // 1,600 and 28,900 unknowns
+    const PoissonProblem p = poisson_9point(side);
+    Eigen::VectorXd x, x2;
+    const LinearSolveReport first = solver->solve(p.A, p.b, x);
+    EXPECT_EQ(first.method, side == 40 ? "cg+ic" : "amg-pcg");
+    EXPECT_TRUE(first.converged);
+    EXPECT_LT(max_error(x, p.u), 1e-6);
+    const LinearSolveReport again = solver->solve_again(p.b, x2, 1e-4);
+    EXPECT_EQ(again.method, first.method);
+    EXPECT_TRUE(again.converged);
+    const auto [pressure, density] = solver->solve_two(p.A, p.b, x, p.b, x2, 1e-4);
+    EXPECT_EQ(pressure.method, first.method);
+    EXPECT_EQ(density.method, first.method);
+  }
 }
 
 TEST(LinearSolver, AmgWithoutHypreThrows) {
