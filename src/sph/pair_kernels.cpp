@@ -20,7 +20,7 @@ void fill_pair_kernels(const Particles& particles, const NeighbourLists& lists, 
   double* __restrict w_out = out.w.data();
   double* __restrict gx_out = out.grad_x.data();
   double* __restrict gy_out = out.grad_y.data();
-#pragma omp for schedule(static, 64)
+#pragma omp for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i];
     const std::uint32_t begin = lists.offsets[i], end = lists.offsets[i + 1];
