@@ -13,6 +13,7 @@ file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(lcmsph_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(lcmsph_unit_tests PRIVATE lcmsph_core lcmsph_test_support GTest::gtest_main)
 lcmsph_warnings(lcmsph_unit_tests)
+target_compile_definitions(lcmsph_unit_tests PRIVATE LCMSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 gtest_discover_tests(lcmsph_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line tests: run the real `lcmsph` binary on case files (bad input, outputs).

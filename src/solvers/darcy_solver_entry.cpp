@@ -1,6 +1,9 @@
 // The Darcy-projection solver's entry in the solver registry (solvers/solver_registry.hpp).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "geometry/seeding.hpp"
 #include "physics/directional_mobility.hpp"
 #include "solvers/darcy_solver.hpp"
@@ -42,8 +45,9 @@ SeededParticles seed_for_check(const Case& c) {
 
 // No sound speed: the solver is incompressible; its step follows the front's speed.
 void print_stepping(const Case& c, const DerivedParameters& d) {
-  fmt::print("  time step dt       about {:.4g} s (darcy.courant h / U{}); the solver follows the front's "
-             "speed (and half the largest)\n", d.darcy_time_step, c.darcy.max_time_step ? ", at most darcy.max_time_step" : "");
+  fmt::print("  time step dt       about {:.4g} s (darcy.courant h / {}{}); the solver follows the front's "
+             "speed (and half the largest)\n", d.darcy_time_step, d.has_pressure_gates ? "U" : "(U / 2)",
+             c.darcy.max_time_step ? ", at most darcy.max_time_step" : "");
   fmt::print("  steps to end time  about {:.3g} (end time {:.4g} s; the run stops when the mold is full)\n",
              c.simulation.end_time / d.darcy_time_step, c.simulation.end_time);
 }
@@ -60,9 +64,13 @@ const SolverEntry& darcy_solver_entry() {
       .kind = SolverKind::darcy,
       .description = "darcy (Darcy projection: one pressure solve per step)",
       .gates = {.pressure = true, .hole = true, .limits = {}},
-      // The panel, 125,000 particles on AMG: 509 MB. A velocity-gate fill takes about twice the lower
-      // bound (case 1: 4.3 s for 2.4 s), and the run stops when the mold is full.
-      .cost = {.bytes_per_particle = 4096.0, .particle_steps_per_second = 2.5e5, .fill_factor = 2.0,
+      // The panel, 128,000 particles on AMG: 549 MB. A velocity-gate fill takes about twice the lower
+      // bound (case 1: 4.4 s for 2.4 s), and the run stops when the mold is full. The cost per
+      // particle-step grows as N^0.21 (a matrix and an AMG hierarchy built every step): 2.3 us at
+      // 1,900 particles per step, 3.1 at 6,900, 4.2 at 27,000, 5.0 at 66,000 (docs/performance.md).
+      .cost = {.bytes_per_particle = 4096.0,
+               .seconds_per_particle_step = [](double n) { return 2.3e-6 * std::pow(std::max(n, 1000.0) / 2000.0, 0.21); },
+               .fill_factor = 2.0,
                .time_step = [](const DerivedParameters& d) { return d.darcy_time_step; },
                .fixed_step_key = nullptr},
       .check_case = check_anisotropy,

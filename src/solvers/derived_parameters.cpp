@@ -150,7 +150,11 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
 
   choose_sound_speed(c, d);
   choose_time_step(c, d);
-  const double courant_step = c.darcy.courant * m.smoothing_length / d.max_gate_velocity;
+  // The solver holds the front to C h a step and the rest of the resin to 2 C h, so a velocity gate's
+  // U (its buffer's speed, about the fastest resin away from a gate's ends) gives C h / (U / 2); a
+  // pressure gate's velocity scale is the front's speed at the end of its fill, slower than before.
+  const double step_speed = d.has_pressure_gates ? d.max_gate_velocity : 0.5 * d.max_gate_velocity;
+  const double courant_step = c.darcy.courant * m.smoothing_length / step_speed;
   d.darcy_time_step = c.darcy.max_time_step ? std::min(courant_step, *c.darcy.max_time_step) : courant_step;
   // Clamped: an absurd end time or step (which run_cost refuses) must not overflow the conversion.
   d.steps_to_end = static_cast<long long>(std::min(std::ceil(c.simulation.end_time / d.time_step), 9.0e18));

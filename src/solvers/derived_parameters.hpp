@@ -36,8 +36,9 @@ struct DerivedParameters {
   std::string sound_speed_source;     // which term of eq. (14) set c_s, or "case"
   double time_step = 0.0;             // s, the weakly compressible solver's
   std::string time_step_limit;        // "CFL", "viscous", "force", "drag" or "case"
-  // The Darcy solver's step estimated from the velocity scale: darcy.courant h / U, at most
-  // darcy.max_time_step, s. The solver itself follows the actual largest speed.
+  // The Darcy solver's step estimated from the velocity scale: darcy.courant h / (U / 2) with velocity
+  // gates, darcy.courant h / U with a pressure gate, at most darcy.max_time_step, s. The solver itself
+  // follows the actual speeds.
   double darcy_time_step = 0.0;
   double darcy_relaxation_time = 0.0; // rho K / (eps mu), s
   double pore_radius = 0.0;           // r_c of eq. (4), m

@@ -20,6 +20,9 @@ constexpr double kBaseBytes = 20e6;  // the program, MPI and hypre, before any p
 constexpr double kSnapshotBytesPerParticle = 120.0, kRowBytes = 400.0;
 constexpr double kWeek = 7.0 * 24.0 * 3600.0;
 constexpr double kEndTimeFactor = 1000.0;  // end times beyond this many fill estimates are refused
+// The resin a filling run holds on average over its steps, as a fraction of the full cavity's (Darcy
+// case 1 to 99 %: 0.65 at 1 mm; the panel at 2 mm: 0.5).
+constexpr double kMeanFill = 0.6;
 
 double perimeter(const Polygon& p) {
   double length = 0.0;
@@ -56,9 +59,12 @@ RunCost estimate_run_cost(const Case& c, const DerivedParameters& d) {
       solver.fill_factor > 0.0 ? std::min(c.simulation.end_time, solver.fill_factor * fill) : c.simulation.end_time;
   const double dt = solver.time_step(d);
   cost.steps = dt > 0.0 ? std::ceil(cost.simulated_time / dt) : HUGE_VAL;
-  cost.particle_steps = cost.particles * cost.steps;
+  // A run that fills from empty and stops when full holds part of its resin over its steps.
+  const double resin = d.cavity_area / (dx * dx);
+  const double mean_particles = solver.fill_factor > 0.0 ? cost.particles - (1.0 - kMeanFill) * resin : cost.particles;
+  cost.particle_steps = mean_particles * cost.steps;
   cost.memory_bytes = kBaseBytes + cost.particles * solver.bytes_per_particle;
-  cost.wall_seconds = cost.particle_steps / solver.particle_steps_per_second;
+  cost.wall_seconds = cost.particle_steps * solver.seconds_per_particle_step(mean_particles);
   const double rows = c.simulation.output_interval > 0.0 ? cost.simulated_time / c.simulation.output_interval : 0.0;
   const double snapshot_interval = c.output.snapshot_interval > 0.0 ? c.output.snapshot_interval : c.simulation.output_interval;
   const double snapshots = c.output.snapshots && snapshot_interval > 0.0 ? cost.simulated_time / snapshot_interval : 0.0;

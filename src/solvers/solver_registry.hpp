@@ -30,7 +30,9 @@ struct GateSupport {
 // The constants of the cost estimate (solvers/run_cost), measured on the 2-core reference machine.
 struct SolverCost {
   double bytes_per_particle = 0.0;         // peak resident memory per particle
-  double particle_steps_per_second = 0.0;  // on 2 threads
+  // Wall time per particle-step on 2 threads at this many particles (it grows with the size where a
+  // linear solve dominates the step).
+  double (*seconds_per_particle_step)(double particles) = nullptr;
   // > 0: the run stops when the mold is full, at about this many fill-time estimates; 0: it runs to the
   // end time.
   double fill_factor = 0.0;

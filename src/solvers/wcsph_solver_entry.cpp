@@ -47,7 +47,8 @@ const SolverEntry& wcsph_solver_entry() {
       .gates = {.pressure = false, .hole = false,
                 .limits = "the weakly compressible solver has constant-velocity gates on the outline only"},
       // Neighbour lists with a skin and no matrix; measured throughput of case 1 and the strip.
-      .cost = {.bytes_per_particle = 2048.0, .particle_steps_per_second = 2.0e6, .fill_factor = 0.0,
+      .cost = {.bytes_per_particle = 2048.0, .seconds_per_particle_step = [](double) { return 1.0 / 2.0e6; },
+               .fill_factor = 0.0,
                .time_step = [](const DerivedParameters& d) { return d.time_step; },
                .fixed_step_key = [](const Case& c) -> const char* { return c.sph.time_step ? "sph.time_step" : nullptr; }},
       .check_case = nullptr,

@@ -131,7 +131,7 @@ velocity = 0.01
   EXPECT_NEAR(d.fill_time_lower_bound, area / (0.01 * 2 * std::numbers::pi * r), 1e-9);
   EXPECT_EQ(d.max_gate_velocity, 0.01);
   EXPECT_NEAR(d.darcy_pressure_scale, kEps * kMu * 0.01 * d.flow_length / kK, 1e-6);
-  EXPECT_EQ(d.darcy_time_step, 1e-3);  // courant h / U = 0.0375 s, capped by darcy.max_time_step
+  EXPECT_EQ(d.darcy_time_step, 1e-3);  // courant h / (U / 2) = 0.075 s, capped by darcy.max_time_step
   expect_all_finite(d);
   // The same port driven at 2e5 Pa: the 1D estimates over the flow length, whatever the width.
   std::string pressure_text = text;

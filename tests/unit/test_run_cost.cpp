@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "case/case_loader.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
+#include "solvers/darcy_solver.hpp"
 #include "solvers/derived_parameters.hpp"
 #include "solvers/run_cost.hpp"
 #include "solvers/wcsph_solver.hpp"
@@ -110,6 +112,30 @@ TEST(RunCost, HumanReadableSizesAndDurations) {
   EXPECT_EQ(human_duration(HUGE_VAL), "forever");
   EXPECT_GT(physical_memory_bytes(), 1e8);
   EXPECT_GT(free_disk_bytes("/tmp/surely/not/there"), 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The Darcy solver's estimate against a run of case 1 at 1 mm to 99 %: the steps (the velocity gate's
+// U / 2 bounds the step) and the particle-steps (the resin grows from nothing) within 40 %.
+TEST(RunCost, DarcyCase1StepsAndParticleStepsFollowARun) {
+  Case c = load_case(std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml", {});
+  const Mold mold(c.mold, c.gates, c.vents);
+  const DerivedParameters d = derive_parameters(c, mold);
+  const RunCost cost = estimate_run_cost(c, d);
+  DarcySolver s(c);
+  double particle_steps = 0.0;
+  while (s.filled_fraction() < c.simulation.fill_threshold && s.time() < c.simulation.end_time) {
+    s.step();
+    particle_steps += static_cast<double>(s.particles().size());
+  }
+  const double steps = static_cast<double>(s.steps());
+  std::printf("[ cost ] Darcy case 1: %.0f steps, %.3g particle-steps; estimated %.0f and %.3g\n", steps,
+              particle_steps, cost.steps, cost.particle_steps);
+  EXPECT_NEAR(cost.steps / steps, 1.0, 0.4);
+  EXPECT_NEAR(cost.particle_steps / particle_steps, 1.0, 0.4);
 }
 
 }  // namespace
