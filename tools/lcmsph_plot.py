@@ -3,11 +3,14 @@
 
     lcmsph_plot.py plot OUT_DIR [--out FIG_DIR] [--title TEXT]
     lcmsph_plot.py compare RUN_DIR RUN_DIR... --out FIG_DIR [--labels A,B,C] [--depth METRES]
+    lcmsph_plot.py cost RUN_DIR... --out FIG_DIR [--labels "SERIES POINT,..."]
 
 `plot` writes snapshots.png, wetted_fraction.png, gate_pressure.png, fill_time_map.png and, for
 a run with sensors (sensors.csv), sensors.png (default FIG_DIR: OUT_DIR/figures). `compare`
 writes gate_pressure_compare.png, wetted_fraction_compare.png, front_shapes_compare.png and
-compare.json, and prints the front numbers. Both then write manifest.json: what each figure shows
+compare.json, and prints the front numbers. `cost` writes cost_per_particle_step.png (wall time
+per particle-step against the mean particles per step; labels "case1 1 mm" put the runs of one
+first word on one line) and cost.json, and prints the table. `plot` and `compare` then write manifest.json: what each figure shows
 (lcmsph_figures/manifest.py). A run directory is read through the files lcmsph wrote there,
 geometry.json included; the case file is not read again. One `wrote PATH` line per file on
 stdout; notes about skipped figures on stderr. Bad input gives one `lcmsph plot: error: ...` line
@@ -42,7 +45,7 @@ def fail(message: str) -> None:
 
 def parse_args(argv):
     parser = Parser(prog="lcmsph_plot.py", description="PNG figures from lcmsph run directories.")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{plot,compare}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{plot,compare,cost}")
     p = sub.add_parser("plot", help="figures of one run")
     p.add_argument("run_dir", metavar="OUT_DIR", help="output directory of `lcmsph run`")
     p.add_argument("--out", metavar="FIG_DIR", help="where to write (default OUT_DIR/figures)")
@@ -54,7 +57,20 @@ def parse_args(argv):
     c.add_argument("--depth", type=float, metavar="METRES",
                    help="front comparison depth below the first gate, m (default: 60 %% of the "
                         "gate-to-wall distance, or what every run reaches)")
+    k = sub.add_parser("cost", help="cost per particle-step against the run's size")
+    k.add_argument("run_dirs", metavar="RUN_DIR", nargs="+", help="output directories")
+    k.add_argument("--out", metavar="FIG_DIR", required=True, help="where to write")
+    k.add_argument("--labels", help="comma-separated labels, one per run (default: dir names)")
     return parser.parse_args(argv)
+
+
+def labels_for(args, runs):
+    if args.labels is None:
+        return None
+    labels = [s.strip() for s in args.labels.split(",")]
+    if len(labels) != len(runs) or not all(labels):
+        fail(f"--labels has {len(labels)} labels for {len(runs)} runs")
+    return labels
 
 
 def report(written, notes) -> None:
@@ -75,15 +91,19 @@ def main(argv=None) -> int:
             fig_dir = Path(args.out) if args.out else run.path / "figures"
             written, notes = plot_run(run, fig_dir, args.title)
             report(written, run.notes + notes)
+        elif args.command == "cost":
+            from lcmsph_figures.cost import plot_cost
+            runs = [load_run(d) for d in args.run_dirs]
+            labels = labels_for(args, runs) or [r.path.name for r in runs]
+            written, rows = plot_cost(runs, labels, Path(args.out))
+            report(written, [n for r in runs for n in r.notes])
+            for r in rows:
+                print(f"{r['label']}: {r['mean_particles']:.0f} particles per step (at most {r['particles_max']}), "
+                      f"{r['steps']} steps, {r['wall_s']:.1f} s, {r['us_per_particle_step']:.2f} us per particle-step")
         else:
             from lcmsph_figures.compare import compare_runs, default_labels
             runs = [load_run(d) for d in args.run_dirs]
-            if args.labels is not None:
-                labels = [s.strip() for s in args.labels.split(",")]
-                if len(labels) != len(runs) or not all(labels):
-                    fail(f"--labels has {len(labels)} labels for {len(runs)} runs")
-            else:
-                labels = default_labels(runs)
+            labels = labels_for(args, runs) or default_labels(runs)
             if args.depth is not None and not args.depth > 0:
                 fail(f"--depth must be a positive length in metres, not {args.depth:g}")
             written, notes, lines, _ = compare_runs(runs, labels, Path(args.out), args.depth)

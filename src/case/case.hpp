@@ -148,7 +148,7 @@ struct SensorSpec {
 };
 
 // The Darcy-projection solver (simulation.solver = "darcy"): one pressure solve per step.
-enum class LinearSolverKind { automatic, cg, amg };  // automatic: CG below ~20,000 unknowns, else AMG
+enum class LinearSolverKind { automatic, cg, amg };  // automatic: per solve, CG up to 25,000 unknowns, else AMG
 
 struct DarcySettings {
   double courant = 0.25;                   // C of dt = C h / |v|max

@@ -301,6 +301,32 @@ TEST_F(PlotCommand, TheSnapshotPanelsAreSnapshotsOfTheRun) {
   EXPECT_EQ(figure.at("panels").size(), 5u) << "ten snapshots with resin (0.2 to 2 s): five panels";
 }
 
+// tools/lcmsph_plot.py cost (the cost figure of docs/performance.md): a run's cost per particle-step is
+// its wall time over its particle-steps, against its mean particles per step.
+TEST_F(PlotCommand, CostIsTheWallTimeOverTheParticleSteps) {
+  const fs::path figures = figures_->dir().path() / "cost";
+  const CommandResult r = run_shell("/usr/bin/python3 " + shell_quoted(std::string(LCMSPH_TOOLS_DIR) + "/lcmsph_plot.py") +
+                                    " cost " + shell_quoted(run().string()) + " " + shell_quoted(run().string()) +
+                                    " --out " + shell_quoted(figures.string()) + " --labels " + shell_quoted("strip a,strip b"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(is_png(figures / "cost_per_particle_step.png")) << r.output;
+  const json summary = read_json(run() / "summary.json");
+  const json rows = read_json(figures / "cost.json");
+  ASSERT_EQ(rows.size(), 2u);
+  const double wall = summary.at("wall_s").get<double>(), particle_steps = summary.at("particle_steps").get<double>();
+  const double steps = summary.at("steps").get<double>();
+  for (const json& row : rows) {
+    EXPECT_NEAR(row.at("us_per_particle_step").get<double>(), 1e6 * wall / particle_steps, 1e-9 * 1e6 * wall / particle_steps);
+    EXPECT_NEAR(row.at("mean_particles").get<double>(), particle_steps / steps, 1e-9 * particle_steps / steps);
+    EXPECT_LE(row.at("mean_particles").get<double>(), summary.at("particles_max").get<double>());
+  }
+  EXPECT_EQ(rows[1].at("label").get<std::string>(), "strip b");
+  // A directory without a run: one line, exit 2.
+  const CommandResult bad = run_shell("/usr/bin/python3 " + shell_quoted(std::string(LCMSPH_TOOLS_DIR) + "/lcmsph_plot.py") +
+                                      " cost " + shell_quoted(figures.string()) + " --out " + shell_quoted(figures.string()));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
 TEST_F(PlotCommand, ComparesRunsAndSaysWhatItDrew) {
   const fs::path figures = figures_->dir().path() / "compare";
   const CommandResult r =
