@@ -64,12 +64,13 @@ const SolverEntry& darcy_solver_entry() {
       .kind = SolverKind::darcy,
       .description = "darcy (Darcy projection: one pressure solve per step)",
       .gates = {.pressure = true, .hole = true, .limits = {}},
-      // The panel, 128,000 particles on AMG: 549 MB. A velocity-gate fill takes about twice the lower
-      // bound (case 1: 4.4 s for 2.4 s), and the run stops when the mold is full. The cost per
-      // particle-step grows as N^0.21 (a matrix and an AMG hierarchy built every step): 2.3 us at
-      // 1,900 particles per step, 3.1 at 6,900, 4.2 at 27,000, 5.0 at 66,000 (docs/performance.md).
-      .cost = {.bytes_per_particle = 4096.0,
-               .seconds_per_particle_step = [](double n) { return 2.3e-6 * std::pow(std::max(n, 1000.0) / 2000.0, 0.21); },
+      // Peak memory: the panel at 2 mm, 128,000 particles, 651 MB (5.1 kB each). A velocity-gate fill
+      // takes about twice the lower bound (case 1: 4.4 s for 2.4 s), and the run stops when the mold is
+      // full. The cost per particle-step grows as N^0.18 (a matrix and an AMG hierarchy built every
+      // step): 2.27 us at 1,900 particles per step, 2.96 at 6,900, 3.75 at 26,000, 4.06 at 66,000
+      // (docs/performance.md).
+      .cost = {.bytes_per_particle = 5000.0,
+               .seconds_per_particle_step = [](double n) { return 2.3e-6 * std::pow(std::max(n, 1000.0) / 2000.0, 0.18); },
                .fill_factor = 2.0,
                .time_step = [](const DerivedParameters& d) { return d.darcy_time_step; },
                .fixed_step_key = nullptr},
