@@ -6,7 +6,7 @@
 
 namespace lcmsph {
 
-enum class SolverKind { wcsph, darcy };
+enum class SolverKind { wcsph, darcy, darcy_cv };
 
 struct SolverName {
   SolverKind kind;
@@ -14,7 +14,8 @@ struct SolverName {
 };
 
 // In the order `lcmsph check` and the error messages list them.
-inline constexpr std::array<SolverName, 2> kSolverNames{{{SolverKind::wcsph, "wcsph"}, {SolverKind::darcy, "darcy"}}};
+inline constexpr std::array<SolverName, 3> kSolverNames{
+    {{SolverKind::wcsph, "wcsph"}, {SolverKind::darcy, "darcy"}, {SolverKind::darcy_cv, "darcy_cv"}}};
 
 constexpr std::string_view solver_name(SolverKind kind) {
   for (const SolverName& s : kSolverNames)

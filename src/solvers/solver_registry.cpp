@@ -2,13 +2,15 @@
 
 #include <stdexcept>
 
+#include "solvers/darcy_cv_solver.hpp"
 #include "solvers/darcy_solver.hpp"
 #include "solvers/wcsph_solver.hpp"
 
 namespace lcmsph {
 
 const std::vector<const SolverEntry*>& solver_entries() {
-  static const std::vector<const SolverEntry*> entries = {&wcsph_solver_entry(), &darcy_solver_entry()};
+  static const std::vector<const SolverEntry*> entries = {&wcsph_solver_entry(), &darcy_solver_entry(),
+                                                          &darcy_cv_solver_entry()};
   return entries;
 }
 

@@ -455,14 +455,14 @@ const std::vector<MalformedLine> kMalformedLines = {
      "case.toml:{}: key 'output.snapshot_interval': must be >= 0"},
     // enumerations
     {"solver = \"wcsph\"", "solver = \"isph\"",
-     "case.toml:{}: key 'simulation.solver': unknown value \"isph\", accepted values: \"wcsph\", \"darcy\""},
+     "case.toml:{}: key 'simulation.solver': unknown value \"isph\", accepted values: \"wcsph\", \"darcy\", \"darcy_cv\""},
     {"solver = \"wcsph\"", "solver = \"darcey\"",
      "case.toml:{}: key 'simulation.solver': unknown value \"darcey\", accepted values: \"wcsph\", \"darcy\", "
-     "did you mean 'darcy'?"},
+     "\"darcy_cv\", did you mean 'darcy'?"},
     // what the weakly compressible solver cannot do
     {"velocity = 0.1", "pressure = 1e5",
-     "case.toml:{}: key 'gate.inlet.pressure': pressure-driven gates need simulation.solver = \"darcy\" (the "
-     "weakly compressible solver has constant-velocity gates on the outline only)"},
+     "case.toml:{}: key 'gate.inlet.pressure': pressure-driven gates need simulation.solver = \"darcy\" or "
+     "\"darcy_cv\" (the weakly compressible solver has constant-velocity gates on the outline only)"},
     {"dimension = 2", "dimension = 3",
      "case.toml:{}: key 'simulation.dimension': only 2 is supported for now, got 3"},
     {"kernel = \"wendland_c2\"", "kernel = \"quartc\"",
@@ -664,7 +664,7 @@ const std::vector<MalformedLine> kMalformedDarcyLines = {
     {"hole = \"port\"", "hole = 2", "case.toml:{}: key 'gate.centre.hole': expected a string, found an integer (2)"},
     // what the weakly compressible solver cannot do: the hole is reported first
     {"solver = \"darcy\"", "solver = \"wcsph\"",
-     "case.toml:{}: key 'gate.centre.hole': gates round a hole need simulation.solver = \"darcy\" (the weakly "
+     "case.toml:{}: key 'gate.centre.hole': gates round a hole need simulation.solver = \"darcy\" or \"darcy_cv\" (the weakly "
      "compressible solver has constant-velocity gates on the outline only)",
      "hole = \"port\""},
     // hole names

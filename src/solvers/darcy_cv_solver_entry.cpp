@@ -1,0 +1,53 @@
+// The fixed-particle Darcy solver's entry in the solver registry (solvers/solver_registry.hpp): the Darcy
+// projection's checks and seeding (the same walls, buffers and lattice), its own step and costs.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solvers/darcy_cv_solver.hpp"
+#include "solvers/darcy_solver.hpp"
+
+namespace lcmsph {
+
+namespace {
+
+// The front moves at most darcy.courant h per step; with velocity gates it starts at about U.
+void print_stepping(const Case& c, const DerivedParameters& d) {
+  const double step = c.darcy.courant * d.model.smoothing_length / std::max(d.max_gate_velocity, 1e-300);
+  const double dt = c.darcy.max_time_step ? std::min(step, *c.darcy.max_time_step) : step;
+  fmt::print("  time step dt       about {:.4g} s at the start (darcy.courant h / U{}); the solver follows the "
+             "front's speed\n", dt, c.darcy.max_time_step ? ", at most darcy.max_time_step" : "");
+  fmt::print("  steps to end time  at most about {:.3g} (end time {:.4g} s; the run stops when the mold is full)\n",
+             c.simulation.end_time / dt, c.simulation.end_time);
+}
+
+// A dry spot's air (not modelled yet) is a refusal with its own advice; anything else is the Darcy
+// projection's advice.
+std::string divergence_advice(const Case& c, const FillSolver& solver, const std::string& problem) {
+  if (problem.find("air is trapped") != std::string::npos) return problem;
+  return darcy_solver_entry().divergence_advice(c, solver, problem);
+}
+
+}  // namespace
+
+const SolverEntry& darcy_cv_solver_entry() {
+  static const SolverEntry entry = [] {
+    SolverEntry e = darcy_solver_entry();
+    e.kind = SolverKind::darcy_cv;
+    e.description = "darcy_cv (Darcy on fixed particles: a fill fraction per node, one pressure solve per step)";
+    // Every node is a particle from the start. Measured (docs/performance.md): 0.48 us per node-step at
+    // 3,300 nodes, 0.65 at 42,000 and 0.67 at 130,000; peak memory 309 MB at 130,000 (2.4 kB each). The
+    // estimate counts 0.6 of the particles per step (solvers/run_cost), hence the constants over 0.6.
+    e.cost.bytes_per_particle = 2500.0;
+    e.cost.seconds_per_particle_step = [](double n) { return 0.8e-6 * std::pow(std::max(n, 1000.0) / 3000.0, 0.085); };
+    e.cost.time_step = [](const DerivedParameters& d) { return d.has_pressure_gates ? d.darcy_time_step : 0.5 * d.darcy_time_step; };
+    e.print_stepping = print_stepping;
+    e.divergence_advice = divergence_advice;
+    e.make = [](const Case& c) -> std::unique_ptr<FillSolver> { return std::make_unique<DarcyCvSolver>(c); };
+    return e;
+  }();
+  return entry;
+}
+
+}  // namespace lcmsph

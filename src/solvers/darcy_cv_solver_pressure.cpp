@@ -1,0 +1,158 @@
+// The fixed-particle Darcy solver's pressure solve (darcy_cv_solver.hpp): who is an unknown this step,
+// what the others hold, the solve from the last step's pressures, and the gates' fluxes from it.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "solvers/darcy_cv_solver.hpp"
+
+namespace lcmsph {
+
+// Unknowns in storage order (the lattice's rows): the filled nodes and the walls next to them or to a
+// gate buffer; then one per column of a gate that is not pressure-driven (its flux the source); then
+// one per body of trapped air that the resin touches. Known: the nodes not yet full at the front's
+// pressure p_c (of their region) plus their dry spot's air, the ambient nodes behind the vents (0 on
+// the vent line), the pressure gates' buffers.
+void DarcyCvSolver::assign_roles() {
+  const Particles& P = particles_;
+  const std::size_t n = P.size();
+  roles_.unknown.assign(n, kKnown);
+  roles_.offset.assign(n, 0.0);
+  auto touches_wet = [&](std::size_t i) {
+    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
+      const std::uint32_t j = lists_.indices[k];
+      if (conductance_[k] != 0.0 && (filled_[j] || P.kind[j] == ParticleKind::inlet)) return true;
+    }
+    return false;
+  };
+  std::size_t u = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (filled_[i] || (P.kind[i] == ParticleKind::wall && touches_wet(i))) roles_.unknown[i] = static_cast<int>(u++);
+  roles_.source.assign(u, 0.0);
+  std::vector<GateColumn>& columns = gates_.columns();
+  std::vector<int> column_unknown(columns.size(), kKnown);
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    if (gates_.pressure_driven(k)) continue;
+    column_unknown[k] = static_cast<int>(u++);
+    roles_.source.push_back(columns[k].flux);
+  }
+  roles_.unknowns = u;
+  const ModelParameters& model = derived_.model;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] == ParticleKind::inlet) {
+      // The preform continued behind the gate line with the gate's normal gradient (darcy_gates.hpp).
+      const auto k = static_cast<std::size_t>(P.tag[i]);
+      const GateColumn& col = columns[k];
+      roles_.unknown[i] = column_unknown[k];
+      const double slope = gates_.normal_gradient(k) - dot(model.rest_density * model.gravity, col.normal);
+      const double depth = gates_.continuation_depth(k, {P.x[i], P.y[i]});
+      roles_.offset[i] = (column_unknown[k] != kKnown ? 0.0 : col.pressure) + depth * slope;
+    } else if (P.tag[i] == kCavityNodeTag && !filled_[i]) {
+      const double front = region_front_pressure_.empty() ? model.capillary_pressure
+                                                          : region_front_pressure_[preform_fields_.region[i]];
+      const int body = trapped_air_.live_bodies() > 0 ? body_near(i) : -1;
+      roles_.offset[i] = front + (body >= 0 ? trapped_air_.bodies()[static_cast<std::size_t>(body)].pressure : 0.0);
+      // A node of the front holds the isobar p_c inside its cell, (f - 1/2) dx ahead of its centre
+      // along the flow: its pressure continues the field from there (the last step's gradient). At p_c
+      // itself the gate pressure of a 1D strip rose in steps, a node at a time, dx / 2 low on average.
+      if (fill_[i] > 0.0) roles_.offset[i] += (fill_[i] - 0.5) * model.spacing * pressure_gradient_[i];
+    } else if (vent_mirror_[i] >= 0 && filled_[static_cast<std::size_t>(vent_mirror_[i])]) {
+      // Behind a vent the resin has reached, the field continues through the line, where p = 0: the
+      // mirror node's last pressure, its sign turned, scaled by the depths (p = 0 on the ambient nodes
+      // themselves would put the isobar about a spacing behind the line and hold back the outflow).
+      roles_.offset[i] = -vent_mirror_ratio_[i] * P.p[static_cast<std::size_t>(vent_mirror_[i])];
+    }
+  }
+  tie_dry_nodes_to_trapped_air();
+}
+
+// A body of trapped air that the resin touches is one unknown, its pressure, tied to its dry nodes, with
+// the storage of the isothermal gas, backward Euler (as in the Darcy projection: C = V / (p_abs dt) on
+// its diagonal, the last step's dt).
+void DarcyCvSolver::tie_dry_nodes_to_trapped_air() {
+  roles_.storage.clear();
+  body_unknown_.assign(trapped_air_.bodies().size(), -1);
+  if (trapped_air_.live_bodies() == 0 || dt_ <= 0.0) return;
+  const Particles& P = particles_;
+  const std::vector<TrappedAir::Body>& bodies = trapped_air_.bodies();
+  std::vector<int> body_of(P.size(), -1);
+  std::vector<char> connected(bodies.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.tag[i] != kCavityNodeTag || filled_[i]) continue;
+    const int b = body_near(i);
+    if (b < 0) continue;
+    body_of[i] = b;
+    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1] && !connected[static_cast<std::size_t>(b)]; ++k)
+      connected[static_cast<std::size_t>(b)] = conductance_[k] != 0.0 && roles_.unknown[lists_.indices[k]] >= 0;
+  }
+  const double ambient = trapped_air_.ambient_pressure();
+  roles_.storage.assign(roles_.unknowns, 0.0);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (!bodies[b].alive() || !connected[b]) continue;
+    const double storage = bodies[b].volume / ((bodies[b].pressure + ambient) * dt_);
+    body_unknown_[b] = static_cast<int>(roles_.unknowns++);
+    roles_.storage.push_back(storage);
+    roles_.source.push_back(storage * bodies[b].pressure);
+  }
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (body_of[i] < 0) continue;
+    const auto b = static_cast<std::size_t>(body_of[i]);
+    if (body_unknown_[b] < 0) continue;
+    roles_.unknown[i] = body_unknown_[b];
+    roles_.offset[i] -= bodies[b].pressure;
+  }
+}
+
+// The live body of trapped air at a node not yet full, or at one of its eight nearest: a node of the
+// front more than half full is resin on the air lattice, outside the body it borders, and would take
+// resin at ambient pressure (a closed plate at 1 bar overfilled to 1.46 bar of air).
+int DarcyCvSolver::body_near(std::size_t i) const {
+  const Particles& P = particles_;
+  const double dx = derived_.model.spacing;
+  for (int dj = 0; dj <= 2; ++dj)
+    for (int di = 0; di <= 2; ++di) {
+      const int oi = di == 2 ? -1 : di, oj = dj == 2 ? -1 : dj;  // the node itself first
+      const int b = trapped_air_.body_at({P.x[i] + oi * dx, P.y[i] + oj * dx});
+      if (b >= 0 && trapped_air_.bodies()[static_cast<std::size_t>(b)].alive()) return b;
+    }
+  return -1;
+}
+
+void DarcyCvSolver::solve_pressure() {
+  Particles& P = particles_;
+  const ModelParameters& model = derived_.model;
+  const Vec2 rho_g = model.rest_density * model.gravity;
+  {
+    ScopedPhase timer(phase_times_, "assembly");
+    assemble_pressure_system(P, lists_, conductance_, roles_, rho_g, matrix_, rhs_);
+  }
+  ScopedPhase timer(phase_times_, "pressure_solve");
+  std::vector<GateColumn>& columns = gates_.columns();
+  // The last step's pressures: the operator is the same, the domain a few nodes larger.
+  solution_.resize(static_cast<Eigen::Index>(roles_.unknowns));
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const int u = roles_.unknown[i];
+    if (u < 0) continue;
+    if (P.kind[i] == ParticleKind::inlet) solution_[u] = columns[static_cast<std::size_t>(P.tag[i])].pressure;
+    else if (P.tag[i] == kCavityNodeTag && !filled_[i]) solution_[u] = P.p[i] - roles_.offset[i];  // a body's
+    else solution_[u] = P.p[i];
+  }
+  last_solve_ = linear_->solve(matrix_, rhs_, solution_);
+  ++solves_;
+  iterations_ += last_solve_.iterations;
+  if (!last_solve_.converged)
+    failure_ = fmt::format("the pressure solve did not converge at t = {:.6g} s ({} iterations, relative residual "
+                           "{:.3g}, {})", time_, last_solve_.iterations, last_solve_.relative_residual,
+                           last_solve_.method);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const int u = roles_.unknown[i];
+    P.p[i] = (u >= 0 ? solution_[u] : 0.0) + roles_.offset[i];
+    if (P.kind[i] == ParticleKind::inlet && u >= 0) columns[static_cast<std::size_t>(P.tag[i])].pressure = solution_[u];
+  }
+  const std::vector<double> flux = flux_from_kind(P, lists_, conductance_, rho_g, ParticleKind::inlet, columns.size());
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (gates_.pressure_driven(k)) columns[k].flux = flux[k];
+  gates_.update_velocities();
+}
+
+}  // namespace lcmsph
