@@ -197,7 +197,9 @@ void DarcyCvSolver::show_fill(bool update_trapped_air) {
 
 bool DarcyCvSolver::wet(std::size_t i) const {
   const Particles& P = particles_;
-  return filled_[i] || P.kind[i] == ParticleKind::inlet || (P.kind[i] == ParticleKind::wall && roles_.unknown[i] >= 0);
+  const int u = roles_.unknown[i];
+  return filled_[i] || P.kind[i] == ParticleKind::inlet ||
+         (P.kind[i] == ParticleKind::wall && u >= 0 && static_cast<std::size_t>(u) < first_body_unknown_);
 }
 
 void DarcyCvSolver::step() {
@@ -218,23 +220,8 @@ void DarcyCvSolver::step() {
   ++steps_;
   ScopedPhase timer(phase_times_, "fill_state");
   show_fill();
-  refuse_trapped_air();
 }
 
-// Open: the pressure of air trapped in a dry spot. Tied to its body as in the Darcy projection, the
-// air's solved pressure fell 30 % below what its volume gives (a closed plate at 1 bar overfilled to
-// 1.4 bar of air), so a run that traps air stops here, saying so, rather than give a wrong fill.
-void DarcyCvSolver::refuse_trapped_air() {
-  if (trapped_air_.live_bodies() == 0 || !failure_.empty()) return;
-  for (const TrappedAir::Body& b : trapped_air_.bodies()) {
-    if (!b.alive()) continue;
-    failure_ = fmt::format("air is trapped in a dry spot at ({:.4g}, {:.4g}) m at t = {:.6g} s, and simulation.solver = "
-                           "\"darcy_cv\" does not model its pressure yet: run the case with simulation.solver = \"darcy\", "
-                           "or with air.trapped = \"escapes\" (the dry spot then fills as if vented)",
-                           b.centroid.x, b.centroid.y, time_);
-    return;
-  }
-}
 
 // dt = C h / |v|front, the front's speed being a node's fill rate times dx: the fastest node of the
 // front fills at most C h / dx of itself per step.

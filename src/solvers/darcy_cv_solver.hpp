@@ -61,7 +61,6 @@ class DarcyCvSolver final : public SolverCore {
   void fill_front();  // the front's fluxes, the step length, the fill, the vents' outflow
   double time_step(double fastest_fill_rate) const;
   void spill_overfill();
-  void refuse_trapped_air();
   void darcy_velocities_from_pressure();
   bool wet(std::size_t i) const;  // takes part in the pressure solve as conducting preform
   void vent_closed(std::size_t vent, const Mold& open) override;
@@ -85,9 +84,11 @@ class DarcyCvSolver final : public SolverCore {
   std::vector<std::int32_t> vent_mirror_;
   std::vector<double> vent_mirror_ratio_;
   std::vector<int> body_unknown_;
+  std::size_t first_body_unknown_ = 0;  // this step's unknowns from here on are bodies of trapped air
   PressureRoles roles_;
   PressureMatrix matrix_;
   Eigen::VectorXd rhs_, solution_;
+  std::vector<int> unknown_id_;  // per unknown: its id for PressureLinearSolver::solve_continued
   std::unique_ptr<PressureLinearSolver> linear_;
   LinearSolveReport last_solve_;
   PhaseTimes phase_times_;

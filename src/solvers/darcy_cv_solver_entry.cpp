@@ -22,13 +22,6 @@ void print_stepping(const Case& c, const DerivedParameters& d) {
              c.simulation.end_time / dt, c.simulation.end_time);
 }
 
-// A dry spot's air (not modelled yet) is a refusal with its own advice; anything else is the Darcy
-// projection's advice.
-std::string divergence_advice(const Case& c, const FillSolver& solver, const std::string& problem) {
-  if (problem.find("air is trapped") != std::string::npos) return problem;
-  return darcy_solver_entry().divergence_advice(c, solver, problem);
-}
-
 }  // namespace
 
 const SolverEntry& darcy_cv_solver_entry() {
@@ -37,13 +30,20 @@ const SolverEntry& darcy_cv_solver_entry() {
     e.kind = SolverKind::darcy_cv;
     e.description = "darcy_cv (Darcy on fixed particles: a fill fraction per node, one pressure solve per step)";
     // Every node is a particle from the start. Measured (docs/performance.md): 0.48 us per node-step at
-    // 3,300 nodes, 0.65 at 42,000 and 0.67 at 130,000; peak memory 309 MB at 130,000 (2.4 kB each). The
-    // estimate counts 0.6 of the particles per step (solvers/run_cost), hence the constants over 0.6.
+    // 3,300 nodes, 0.65 at 42,000 and 0.67 at 130,000; peak memory 309 MB at 130,000 (2.4 kB each).
+    e.cost.fixed_particles = true;
     e.cost.bytes_per_particle = 2500.0;
-    e.cost.seconds_per_particle_step = [](double n) { return 0.8e-6 * std::pow(std::max(n, 1000.0) / 3000.0, 0.085); };
-    e.cost.time_step = [](const DerivedParameters& d) { return d.has_pressure_gates ? d.darcy_time_step : 0.5 * d.darcy_time_step; };
+    e.cost.seconds_per_particle_step = [](double n) { return 0.48e-6 * std::pow(std::max(n, 1000.0) / 3300.0, 0.09); };
+    // The front moves C h a step at its fastest and crosses the flow length L over the fill: about
+    // 1.2 L / (C h) steps (case 1: 144 at 1 mm, 1.3 L / (C h); the panel at 2 mm: 1,346, 1.0), a fill
+    // lasting about fill_factor times its lower bound.
+    e.cost.time_step = [](const DerivedParameters& d) {
+      const double courant_h = d.darcy_time_step * (d.has_pressure_gates ? 1.0 : 0.5) * d.max_gate_velocity;
+      const double fill = darcy_solver_entry().cost.fill_factor * d.fill_time_lower_bound;
+      return d.flow_length > 0.0 && std::isfinite(fill) && fill > 0.0 ? courant_h * fill / (1.2 * d.flow_length)
+                                                                       : d.darcy_time_step;
+    };
     e.print_stepping = print_stepping;
-    e.divergence_advice = divergence_advice;
     e.make = [](const Case& c) -> std::unique_ptr<FillSolver> { return std::make_unique<DarcyCvSolver>(c); };
     return e;
   }();

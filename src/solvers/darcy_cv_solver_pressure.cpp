@@ -71,6 +71,7 @@ void DarcyCvSolver::assign_roles() {
 // its diagonal, the last step's dt).
 void DarcyCvSolver::tie_dry_nodes_to_trapped_air() {
   roles_.storage.clear();
+  first_body_unknown_ = roles_.unknowns;
   body_unknown_.assign(trapped_air_.bodies().size(), -1);
   if (trapped_air_.live_bodies() == 0 || dt_ <= 0.0) return;
   const Particles& P = particles_;
@@ -86,6 +87,7 @@ void DarcyCvSolver::tie_dry_nodes_to_trapped_air() {
       connected[static_cast<std::size_t>(b)] = conductance_[k] != 0.0 && roles_.unknown[lists_.indices[k]] >= 0;
   }
   const double ambient = trapped_air_.ambient_pressure();
+  first_body_unknown_ = roles_.unknowns;
   roles_.storage.assign(roles_.unknowns, 0.0);
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     if (!bodies[b].alive() || !connected[b]) continue;
@@ -100,6 +102,22 @@ void DarcyCvSolver::tie_dry_nodes_to_trapped_air() {
     if (body_unknown_[b] < 0) continue;
     roles_.unknown[i] = body_unknown_[b];
     roles_.offset[i] -= bodies[b].pressure;
+  }
+  // The walls that see none of the resin but the body's dry nodes are the preform mirrored round the
+  // air: tied to the body too. Held at 0, they drained its pressure through every pair along its
+  // outline (a closed plate driven at 1 bar filled until its air was at 1.4 bar, the solved pressure
+  // of the air 30 % below its gas law's).
+  const ModelParameters& model = derived_.model;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::wall || roles_.unknown[i] != kKnown) continue;
+    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
+      const int b = body_of[lists_.indices[k]];
+      if (conductance_[k] == 0.0 || b < 0 || body_unknown_[static_cast<std::size_t>(b)] < 0) continue;
+      roles_.unknown[i] = body_unknown_[static_cast<std::size_t>(b)];
+      roles_.offset[i] = region_front_pressure_.empty() ? model.capillary_pressure
+                                                        : region_front_pressure_[preform_fields_.region[i]];
+      break;
+    }
   }
 }
 
@@ -137,7 +155,19 @@ void DarcyCvSolver::solve_pressure() {
     else if (P.tag[i] == kCavityNodeTag && !filled_[i]) solution_[u] = P.p[i] - roles_.offset[i];  // a body's
     else solution_[u] = P.p[i];
   }
-  last_solve_ = linear_->solve(matrix_, rhs_, solution_);
+  // Each unknown's id for the linear solver's kept preconditioner: its particle's index, or for the
+  // columns and the bodies of air (whose particles change) their own number after the particles'.
+  const std::size_t n = P.size();
+  unknown_id_.assign(roles_.unknowns, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int u = roles_.unknown[i];
+    if (u < 0 || unknown_id_[static_cast<std::size_t>(u)] >= 0) continue;
+    unknown_id_[static_cast<std::size_t>(u)] = static_cast<int>(P.kind[i] == ParticleKind::inlet ? n + static_cast<std::size_t>(P.tag[i]) : i);
+  }
+  for (std::size_t b = 0; b < body_unknown_.size(); ++b)
+    if (body_unknown_[b] >= 0) unknown_id_[static_cast<std::size_t>(body_unknown_[b])] = static_cast<int>(n + columns.size() + b);
+  last_solve_ = linear_->solve_continued(matrix_, rhs_, solution_, unknown_id_,
+                                         static_cast<int>(n + columns.size() + body_unknown_.size()));
   ++solves_;
   iterations_ += last_solve_.iterations;
   if (!last_solve_.converged)

@@ -12,6 +12,7 @@
 #include <mpi.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -132,6 +133,11 @@ class OneHypreThread {
   int saved_;
 };
 
+// A kept hierarchy serves the systems that continue it while they need at most twice the iterations of
+// the solve that set it up, and kKeptExtraIterations more; one that needs over kKeptMaxIterations sets
+// up again in the same solve.
+constexpr int kKeptMaxIterations = 50, kKeptExtraIterations = 4;  // a kept hierarchy that needs more sets up again in the same solve
+
 class HypreAmgSolver final : public PressureLinearSolver {
  public:
   explicit HypreAmgSolver(double tolerance) : tolerance_(tolerance) { ensure_mpi_and_hypre(); }
@@ -178,12 +184,97 @@ class HypreAmgSolver final : public PressureLinearSolver {
     return finish_solve(b, x, tolerance, report);  // no setup: the hierarchy of the last matrix
   }
 
+  // The fixed-particle solver's systems keep their operator and grow a few rows a step; their first
+  // guess is close (a fresh hierarchy then needs 1-2 iterations) and one set up some steps before still
+  // preconditions them (4-5 iterations): its V-cycle on the unknowns it knew, the diagonal on the new.
+  // It is kept while the system has at most 10 % unknowns it did not know and converges within the
+  // limits above; the panel at 2.5 mm: the solves 44 and 34 s against 58 and 60 s set up every step.
+  LinearSolveReport solve_continued(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                    const std::vector<int>& ids, int ids_end) override {
+    if (kept_usable(A, ids, ids_end)) {
+      const LinearSolveReport report = pcg_on_kept_hierarchy(A, b, x);
+      if (report.iterations > kept_iteration_limit_) kept_rows_ = 0;  // the next system sets up again
+      if (report.converged) return report;
+    }
+    const LinearSolveReport report = solve_to(A, b, x, tolerance_);
+    kept_unknown_of_id_.assign(static_cast<std::size_t>(ids_end), -1);
+    for (std::size_t u = 0; u < ids.size(); ++u) kept_unknown_of_id_[static_cast<std::size_t>(ids[u])] = static_cast<int>(u);
+    kept_rows_ = static_cast<int>(A.rows());
+    kept_iteration_limit_ = std::max(2 * report.iterations, report.iterations + kKeptExtraIterations);
+    return report;
+  }
+
   std::string name() const override { return "amg-pcg"; }
 
  private:
+  bool kept_usable(const SparseMatrixRM& A, const std::vector<int>& ids, int ids_end) {
+    if (!last_ || kept_rows_ == 0 || static_cast<std::size_t>(ids_end) != kept_unknown_of_id_.size() ||
+        ids.size() != static_cast<std::size_t>(A.rows()))
+      return false;
+    kept_of_unknown_.resize(ids.size());
+    std::size_t unknown_before = 0;
+    for (std::size_t u = 0; u < ids.size(); ++u) {
+      kept_of_unknown_[u] = kept_unknown_of_id_[static_cast<std::size_t>(ids[u])];
+      unknown_before += kept_of_unknown_[u] < 0;
+    }
+    return unknown_before <= ids.size() / 10;
+  }
+
+  // z = M r: one V-cycle of the kept hierarchy on the unknowns it knows, the diagonal on the others.
+  void apply_kept(const SparseMatrixRM& A, const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    const std::size_t n = static_cast<std::size_t>(r.size());
+    kept_r_.assign(static_cast<std::size_t>(kept_rows_), 0.0);
+    for (std::size_t u = 0; u < n; ++u)
+      if (kept_of_unknown_[u] >= 0) kept_r_[static_cast<std::size_t>(kept_of_unknown_[u])] = r[static_cast<Eigen::Index>(u)];
+    kept_z_.assign(static_cast<std::size_t>(kept_rows_), 0.0);
+    HYPRE_IJVectorSetValues(last_->b, kept_rows_, indices_.data(), kept_r_.data());
+    HYPRE_IJVectorSetValues(last_->x, kept_rows_, indices_.data(), kept_z_.data());
+    HYPRE_BoomerAMGSolve(last_->amg, A_par_, b_par_, x_par_);
+    HYPRE_IJVectorGetValues(last_->x, kept_rows_, indices_.data(), kept_z_.data());
+    for (std::size_t u = 0; u < n; ++u) {
+      const int k = kept_of_unknown_[u];
+      z[static_cast<Eigen::Index>(u)] = k >= 0 ? kept_z_[static_cast<std::size_t>(k)]
+                                               : r[static_cast<Eigen::Index>(u)] / A.coeff(static_cast<Eigen::Index>(u), static_cast<Eigen::Index>(u));
+    }
+  }
+
+  LinearSolveReport pcg_on_kept_hierarchy(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    const OneHypreThread one_thread;
+    LinearSolveReport report;
+    report.method = name();
+    const Eigen::Index n = A.rows();
+    if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+    const double b_norm = b.norm();
+    if (b_norm == 0.0) {
+      x.setZero();
+      report.converged = true;
+      return report;
+    }
+    Eigen::VectorXd r = b - A * x, z(n), p(n), q(n);
+    apply_kept(A, r, z);
+    p = z;
+    double rz = r.dot(z);
+    for (report.iterations = 0; report.iterations < kKeptMaxIterations; ++report.iterations) {
+      if (r.norm() <= tolerance_ * b_norm) break;
+      q = A * p;
+      const double alpha = rz / p.dot(q);
+      x += alpha * p;
+      r -= alpha * q;
+      apply_kept(A, r, z);
+      const double rz_next = r.dot(z);
+      p = z + (rz_next / rz) * p;
+      rz = rz_next;
+    }
+    HYPRE_ClearAllErrors();
+    report.relative_residual = (b - A * x).norm() / b_norm;
+    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
+    return report;
+  }
+
   LinearSolveReport solve_to(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out,
                              double tolerance) {
     const OneHypreThread one_thread;
+    kept_rows_ = 0;  // solve_continued keeps this one's hierarchy only if it set it up
     if (A_in.rows() != A_in.cols() || b_in.size() != A_in.rows())
       throw std::invalid_argument("linear solve: A must be square and b the size of A");
     LinearSolveReport report;
@@ -261,6 +352,11 @@ class HypreAmgSolver final : public PressureLinearSolver {
   const SparseMatrixRM* matrix_ = nullptr;
   SparseMatrixRM compressed_;
   std::vector<int> indices_;
+  // solve_continued's kept hierarchy (that of last_): its unknown for each id, its size, and the
+  // iterations beyond which it is set up again; scratch of its V-cycles.
+  std::vector<int> kept_unknown_of_id_, kept_of_unknown_;
+  int kept_rows_ = 0, kept_iteration_limit_ = 0;
+  std::vector<double> kept_r_, kept_z_;
   HYPRE_ParCSRMatrix A_par_ = nullptr;
   HYPRE_ParVector b_par_ = nullptr, x_par_ = nullptr;
 };

@@ -147,6 +147,10 @@ class AutomaticSolver final : public PressureLinearSolver {
     if (last_ == nullptr) throw std::invalid_argument("linear solve_again: no matrix was solved before");
     return last_->solve_again(b, x, tolerance);
   }
+  LinearSolveReport solve_continued(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                    const std::vector<int>& ids, int ids_end) override {
+    return pick(A).solve_continued(A, b, x, ids, ids_end);
+  }
   std::string name() const override { return small_->name() + " / " + large_->name(); }
 
  private:

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "case/case.hpp"
 
@@ -39,6 +40,17 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
                                                                     Eigen::VectorXd& x2, double tolerance2) {
     LinearSolveReport first = solve(A, b, x);
     return {first, solve_again(b2, x2, tolerance2)};
+  }
+  // solve(A, b, x) for a system that continues an earlier one: ids[u] names unknown u (the same id for
+  // the same unknown from call to call, below ids_end), as where the operator stays and only its domain
+  // grows (the fixed-particle Darcy solver). A solver that can keeps the preconditioner of an earlier
+  // system while it still works, for the unknowns it knew, and a diagonal one for the new; the default
+  // solves from scratch.
+  virtual LinearSolveReport solve_continued(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                            const std::vector<int>& ids, int ids_end) {
+    (void)ids;
+    (void)ids_end;
+    return solve(A, b, x);
   }
   virtual std::string name() const = 0;
 };

@@ -61,7 +61,8 @@ RunCost estimate_run_cost(const Case& c, const DerivedParameters& d) {
   cost.steps = dt > 0.0 ? std::ceil(cost.simulated_time / dt) : HUGE_VAL;
   // A run that fills from empty and stops when full holds part of its resin over its steps.
   const double resin = d.cavity_area / (dx * dx);
-  const double mean_particles = solver.fill_factor > 0.0 ? cost.particles - (1.0 - kMeanFill) * resin : cost.particles;
+  const double mean_particles =
+      solver.fill_factor > 0.0 && !solver.fixed_particles ? cost.particles - (1.0 - kMeanFill) * resin : cost.particles;
   cost.particle_steps = mean_particles * cost.steps;
   cost.memory_bytes = kBaseBytes + cost.particles * solver.bytes_per_particle;
   cost.wall_seconds = cost.particle_steps * solver.seconds_per_particle_step(mean_particles);

@@ -36,6 +36,9 @@ struct SolverCost {
   // > 0: the run stops when the mold is full, at about this many fill-time estimates; 0: it runs to the
   // end time.
   double fill_factor = 0.0;
+  // Every cavity node is a particle from the start (the fixed-particle solver): a step costs the whole
+  // mold's particles, however little resin there is.
+  bool fixed_particles = false;
   double (*time_step)(const DerivedParameters& d) = nullptr;  // the step it will take, estimated
   // The key that fixes the step when the case gives it (the refusal of a case with too many steps then
   // names it), or null.

@@ -20,33 +20,36 @@ struct PoissonProblem {
   Eigen::VectorXd b;  // A u
 };
 
-// -Laplacian, 9-point stencil on the m x m interior nodes of the unit square, Dirichlet boundary
-// (eliminated): SPD, with an SPH-like stencil of neighbours in every direction.
-PoissonProblem poisson_9point(int m) {
-  const double h = 1.0 / (m + 1);
+// -Laplacian, 9-point stencil on the rows x cols interior nodes of a grid of spacing h = 1 / (cols + 1),
+// Dirichlet boundary (eliminated): SPD, with an SPH-like stencil of neighbours in every direction.
+// Node (i, j) is unknown i * cols + j.
+PoissonProblem poisson_9point(int rows, int cols) {
+  const double h = 1.0 / (cols + 1);
   const double scale = 1.0 / (6.0 * h * h);
   std::vector<Eigen::Triplet<double>> entries;
   PoissonProblem p;
-  p.u.resize(m * m);
-  for (int i = 0; i < m; ++i) {
-    for (int j = 0; j < m; ++j) {
+  p.u.resize(rows * cols);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < cols; ++j) {
       const double x = (i + 1) * h, y = (j + 1) * h;
-      p.u[i * m + j] = 1.0 + x + 2.0 * y * y + x * x * y;  // smooth, not an eigenvector of A
+      p.u[i * cols + j] = 1.0 + x + 2.0 * y * y + x * x * y;  // smooth, not an eigenvector of A
       for (int di = -1; di <= 1; ++di) {
         for (int dj = -1; dj <= 1; ++dj) {
           const int a = i + di, c = j + dj;
-          if (a < 0 || c < 0 || a >= m || c >= m) continue;
+          if (a < 0 || c < 0 || a >= rows || c >= cols) continue;
           const double w = (di == 0 && dj == 0) ? 20.0 : (di == 0 || dj == 0) ? -4.0 : -1.0;
-          entries.emplace_back(i * m + j, a * m + c, w * scale);
+          entries.emplace_back(i * cols + j, a * cols + c, w * scale);
         }
       }
     }
   }
-  p.A.resize(m * m, m * m);
+  p.A.resize(rows * cols, rows * cols);
   p.A.setFromTriplets(entries.begin(), entries.end());
   p.b = p.A * p.u;
   return p;
 }
+
+PoissonProblem poisson_9point(int m) { return poisson_9point(m, m); }
 
 std::vector<LinearSolverKind> available_kinds() {
   std::vector<LinearSolverKind> kinds = {LinearSolverKind::cg};
@@ -203,6 +206,34 @@ TEST(LinearSolver, AutomaticChoosesBySizeOfEachSystem) {
     const auto [pressure, density] = solver->solve_two(p.A, p.b, x, p.b, x2, 1e-4);
     EXPECT_EQ(pressure.method, first.method);
     EXPECT_EQ(density.method, first.method);
+  }
+}
+
+// A domain that grows a row at a time under the same operator (the fixed-particle Darcy solver's
+// systems): solve_continued, each unknown named by its grid node, converges to the tolerance every
+// time, from the last solution, whichever preconditioner it keeps.
+TEST(LinearSolver, ContinuedSolvesOfAGrowingDomainConvergeToTolerance) {
+  for (const LinearSolverKind kind : available_kinds()) {
+    const double tolerance = 1e-8;
+    auto solver = make_linear_solver(kind, tolerance, 40000);
+    Eigen::VectorXd x;
+    std::vector<int> iterations;
+    constexpr int cols = 160;
+    for (int rows = 150; rows <= 170; ++rows) {
+      const PoissonProblem p = poisson_9point(rows, cols);
+      std::vector<int> ids(static_cast<std::size_t>(rows * cols));
+      for (std::size_t u = 0; u < ids.size(); ++u) ids[u] = static_cast<int>(u);
+      Eigen::VectorXd guess = Eigen::VectorXd::Zero(rows * cols);
+      guess.head(x.size()) = x;  // the last solution on the rows it had
+      x = guess;
+      const LinearSolveReport r = solver->solve_continued(p.A, p.b, x, ids, 170 * cols);
+      ASSERT_TRUE(r.converged) << solver->name() << " at " << rows << " rows: " << r.relative_residual;
+      EXPECT_LE((p.b - p.A * x).norm() / p.b.norm(), tolerance * (1 + 1e-9)) << solver->name();
+      iterations.push_back(r.iterations);
+    }
+    std::printf("[ %s ] continued solves' iterations:", solver->name().c_str());
+    for (int it : iterations) std::printf(" %d", it);
+    std::printf("\n");
   }
 }
 

@@ -9,6 +9,7 @@
 #include "case/case_loader.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
+#include "solvers/darcy_cv_solver.hpp"
 #include "solvers/darcy_solver.hpp"
 #include "solvers/derived_parameters.hpp"
 #include "solvers/run_cost.hpp"
@@ -133,6 +134,24 @@ TEST(RunCost, DarcyCase1StepsAndParticleStepsFollowARun) {
   }
   const double steps = static_cast<double>(s.steps());
   std::printf("[ cost ] Darcy case 1: %.0f steps, %.3g particle-steps; estimated %.0f and %.3g\n", steps,
+              particle_steps, cost.steps, cost.particle_steps);
+  EXPECT_NEAR(cost.steps / steps, 1.0, 0.4);
+  EXPECT_NEAR(cost.particle_steps / particle_steps, 1.0, 0.4);
+}
+
+TEST(RunCost, DarcyCvCase1StepsAndParticleStepsFollowARun) {
+  Case c = load_case(std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml", {"simulation.solver=\"darcy_cv\""});
+  const Mold mold(c.mold, c.gates, c.vents);
+  const DerivedParameters d = derive_parameters(c, mold);
+  const RunCost cost = estimate_run_cost(c, d);
+  DarcyCvSolver s(c);
+  double particle_steps = 0.0;
+  while (s.filled_fraction() < c.simulation.fill_threshold && s.time() < c.simulation.end_time) {
+    s.step();
+    particle_steps += static_cast<double>(s.particles().size());
+  }
+  const double steps = static_cast<double>(s.steps());
+  std::printf("[ cost ] darcy_cv case 1: %.0f steps, %.3g particle-steps; estimated %.0f and %.3g\n", steps,
               particle_steps, cost.steps, cost.particle_steps);
   EXPECT_NEAR(cost.steps / steps, 1.0, 0.4);
   EXPECT_NEAR(cost.particle_steps / particle_steps, 1.0, 0.4);

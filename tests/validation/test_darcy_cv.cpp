@@ -77,6 +77,32 @@ TEST(DarcyCvStrip, ConstantPressureFrontFollowsTheSquareRootLaw) {
   }
 }
 
+// The strip gated from one long side (a 1 cm velocity gate on the bottom edge at the left end, one end
+// inside an edge) against the finite-volume oracle at equal filled fractions.
+TEST(DarcyCvStrip, VelocityGateOnALongSideMatchesTheOracle) {
+  const Case c = load_case(std::string(LCMSPH_TEST_DATA) + "/darcy_side_gate_strip.toml", {"simulation.solver=\"darcy_cv\""});
+  DarcyCvSolver s(c);
+  const Mold mold(c.mold, c.gates, c.vents);
+  oracle::DarcyFillOracle fv(mold, oracle::settings_from_case(c));
+  const double U = c.gates[0].velocity, w = 0.01;
+  for (double fraction : {0.25, 0.50, 0.75, 0.95}) {
+    step_until(s, [&] { return s.filled_fraction() >= fraction; });
+    const FlowDiagnostics d = s.diagnostics();
+    for (double t = fv.state().time; fv.state().filled_fraction < d.filled_fraction; t += 2e-4) fv.run_until(t);
+    const double p = d.gate_pressures[0], reference = fv.state().gate_pressures[0];
+    std::printf("[ darcy_cv side gate ] %2.0f %%: t = %.4f s, gate %.0f Pa (oracle at t = %.4f s: %.0f Pa, %+.2f %%)\n",
+                100 * fraction, d.time, p, fv.state().time, reference, 100 * (p / reference - 1));
+    EXPECT_NEAR(d.injected_volume, U * w * d.time, 1e-9 * U * w * d.time);
+    EXPECT_NEAR(d.filled_fraction, d.injected_volume / s.derived().cavity_area, 1e-9);
+    // Known and open: the gate pressure is short of the oracle's by a near-constant 19-22 kPa (about 1.7
+    // spacings of the strip's Darcy gradient: the resistance round the gate's end inside the edge, as in
+    // case 1 below), -5.6 % at 25 % filled; checked where that is within 3 %.
+    if (fraction >= 0.75) {
+      EXPECT_NEAR(p, reference, 0.03 * reference) << "gate pressure at " << fraction;
+    }
+  }
+}
+
 double wetted_radius(const DarcyCvSolver& s, double r0) { return std::sqrt(r0 * r0 + s.diagnostics().resin_volume / kPi); }
 
 TEST(DarcyCvRadial, ConstantRateGatePressureFollowsTheLogLaw) {
@@ -226,14 +252,57 @@ TEST(DarcyCvCase1, StepsGrowAsOneOverTheSpacing) {
   EXPECT_GE(fine, 1.9 * coarse);
 }
 
-// Air trapped in a dry spot is not modelled yet: the run stops with a message that says so and what to
-// do, instead of filling the closed plate past its gas law.
-TEST(DarcyCvTrappedAir, ARunThatTrapsAirStopsAndSaysWhy) {
+// Trapped air as an isothermal ideal gas, n = p_a V0, against its balances: a 1D strip closed at its
+// far end and injected at gauge P stops where the air's p_a V0 / V - p_a is P, x = L P / (p_a + P);
+// a closed plate gated on two sides compresses its air to A0 p_a / (p_a + P) at P.
+std::string closed_strip(double P) {
+  return "[simulation]\nsolver = \"darcy_cv\"\nend_time = 5.0\noutput_interval = 0.1\n"
+         "[resin]\nviscosity = 0.1\ndensity = 1400.0\n[preform]\nporosity = 0.5\npermeability = 1e-9\n"
+         "[capillary]\npressure = \"off\"\n[sph]\nspacing = 1e-3\n"
+         "[mold]\noutline = [[0.0, 0.0], [0.1, 0.0], [0.1, 0.004], [0.0, 0.004]]\n"
+         "[[gate]]\nname = \"inlet\"\nfrom = [0.0, 0.0]\nto = [0.0, 0.004]\npressure = " + std::to_string(P) + "\n";
+}
+
+const TrappedAir::Body* only_body(const DarcyCvSolver& s) {
+  const TrappedAir::Body* found = nullptr;
+  for (const auto& b : s.trapped_air().bodies()) {
+    if (!b.alive()) continue;
+    EXPECT_EQ(found, nullptr) << "a second body of trapped air";
+    found = &b;
+  }
+  return found;
+}
+
+TEST(DarcyCvTrappedAir, TheClosedStripsFrontStopsWhereTheAirBalancesTheGate) {
+  for (const auto& [P, ambient] : {std::pair{1e5, 101325.0}, std::pair{3e5, 1e5}, std::pair{9e4, 1e4}}) {
+    DarcyCvSolver s(load_case_from_string(closed_strip(P), "closed_strip.toml", {"air.ambient_pressure=" + std::to_string(ambient)}));
+    step_until(s, [&] { return s.time() >= 5.0 - 1e-12; });
+    const double front = s.diagnostics().resin_volume / 0.004, balance = 0.1 * P / (ambient + P);
+    const TrappedAir::Body* air = only_body(s);
+    ASSERT_NE(air, nullptr);
+    std::printf("[ darcy_cv closed strip, %.0f Pa into %.0f Pa ] front %.3f mm, balance %.3f mm (%+.2f %%), air %.0f Pa "
+                "(%+.2f %% of P), gate flux %.3g m2/s\n", P, ambient, 1e3 * front, 1e3 * balance, 100 * (front / balance - 1),
+                air->pressure, 100 * (air->pressure / P - 1), s.diagnostics().gate_flow_rates.at(0));
+    EXPECT_NEAR(front / balance, 1.0, 0.02);
+    EXPECT_NEAR(air->pressure / P, 1.0, 0.02);
+    EXPECT_EQ(air->formed, 0.0);
+    EXPECT_LT(std::abs(s.diagnostics().gate_flow_rates.at(0)), 1e-3 * P * 1e-9 * 0.004 / (0.1 * 1e-3));
+  }
+}
+
+TEST(DarcyCvTrappedAir, TwoFrontsCompressTheAirOfAClosedMoldToTheIsothermalBalance) {
   DarcyCvSolver s(example("air/closed_plate.toml"));
-  for (int k = 0; k < 20 && s.check_health(0.0).empty(); ++k) s.step();
-  const std::string problem = s.check_health(0.0);
-  EXPECT_NE(problem.find("air is trapped"), std::string::npos) << problem;
-  EXPECT_NE(problem.find("simulation.solver = \"darcy\""), std::string::npos) << problem;
+  step_until(s, [&] { return s.time() >= 2.0 - 1e-12; });
+  const TrappedAir::Body* air = only_body(s);
+  ASSERT_NE(air, nullptr);
+  const double balance = 0.1 * 0.04 * 101325.0 / (101325.0 + 1e5);
+  const double by_resin = 0.1 * 0.04 - s.diagnostics().resin_volume;
+  std::printf("[ darcy_cv closed plate ] air %.3f cm^2 (cavity less resin %.3f), balance %.3f cm^2 (%+.2f %%), %.0f Pa\n",
+              1e4 * air->area, 1e4 * by_resin, 1e4 * balance, 100 * (air->area / balance - 1), air->pressure);
+  EXPECT_NEAR(air->area / balance, 1.0, 0.02);
+  EXPECT_NEAR(by_resin / balance, 1.0, 0.02);
+  EXPECT_NEAR(air->pressure / 1e5, 1.0, 0.01);
+  EXPECT_NEAR(air->centroid.x, 0.05, 0.002);
 }
 
 }  // namespace
