@@ -12,14 +12,17 @@ namespace lcmsph {
 
 namespace {
 
-// The front moves at most darcy.courant h per step; with velocity gates it starts at about U.
+// The front moves at most darcy.courant h per step: at the start at about U, over a fill across the
+// flow length L in about 1.2 L / (C h) steps.
 void print_stepping(const Case& c, const DerivedParameters& d) {
-  const double step = c.darcy.courant * d.model.smoothing_length / std::max(d.max_gate_velocity, 1e-300);
+  const double courant_h = c.darcy.courant * d.model.smoothing_length;
+  const double step = courant_h / std::max(d.max_gate_velocity, 1e-300);
   const double dt = c.darcy.max_time_step ? std::min(step, *c.darcy.max_time_step) : step;
   fmt::print("  time step dt       about {:.4g} s at the start (darcy.courant h / U{}); the solver follows the "
              "front's speed\n", dt, c.darcy.max_time_step ? ", at most darcy.max_time_step" : "");
-  fmt::print("  steps to end time  at most about {:.3g} (end time {:.4g} s; the run stops when the mold is full)\n",
-             c.simulation.end_time / dt, c.simulation.end_time);
+  fmt::print("  steps              about {:.3g} over a fill (1.2 L / (darcy.courant h), L = {:.4g} m); the run stops "
+             "when the mold is full or at the end time, {:.4g} s\n", 1.2 * d.flow_length / courant_h, d.flow_length,
+             c.simulation.end_time);
 }
 
 }  // namespace
