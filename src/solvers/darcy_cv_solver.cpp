@@ -490,6 +490,7 @@ void DarcyCvSolver::serialise(StateArchive& a) {
   a.value(last_solve_.converged);
   phase_times_.serialise(a);
   trapped_air_.serialise(a);
+  linear_->serialise(a);
   if (!a.loading()) return;
   last_solve_.method = linear_->name();
   build_operator();

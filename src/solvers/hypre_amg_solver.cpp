@@ -287,6 +287,63 @@ class HypreAmgSolver final : public PressureLinearSolver {
       report.converged = true;
       return report;
     }
+    set_up(A_in, b_in, x_out, tolerance);
+    return finish_solve(b_in, x_out, tolerance, report);
+  }
+
+ public:
+  // The kept hierarchy's matrix, rows sorted by column as it was given to hypre: set up again from it
+  // on reading, hypre's set-up (sequential) gives the same hierarchy, and the run continues bit for bit.
+  void serialise(StateArchive& a) override {
+    a.section("amg kept hierarchy");
+    int rows = kept_rows_;
+    a.value(rows);
+    a.value(kept_iteration_limit_);
+    a.values(kept_unknown_of_id_);
+    std::vector<int> outer, inner;
+    std::vector<double> values;
+    if (!a.loading() && rows > 0) kept_matrix_arrays(rows, outer, inner, values);
+    a.values(outer);
+    a.values(inner);
+    a.values(values);
+    if (!a.loading()) return;
+    kept_rows_ = 0;
+    if (rows == 0) return;
+    a.require(outer.size() == static_cast<std::size_t>(rows) + 1 && inner.size() == values.size() &&
+                  static_cast<std::size_t>(outer.back()) == values.size(),
+              "a kept AMG matrix of inconsistent sizes");
+    loaded_ = Eigen::Map<const SparseMatrixRM>(rows, rows, static_cast<Eigen::Index>(values.size()), outer.data(),
+                                               inner.data(), values.data());
+    const OneHypreThread one_thread;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(rows);
+    set_up(loaded_, zero, zero, tolerance_);
+    kept_rows_ = rows;
+  }
+
+ private:
+  void kept_matrix_arrays(int rows, std::vector<int>& outer, std::vector<int>& inner, std::vector<double>& values) const {
+    outer.assign(1, 0);
+    std::vector<std::pair<int, double>> row;
+    for (int i = 0; i < rows; ++i) {
+      HYPRE_Int size = 0;
+      HYPRE_BigInt* columns = nullptr;
+      HYPRE_Complex* entries = nullptr;
+      HYPRE_ParCSRMatrixGetRow(A_par_, i, &size, &columns, &entries);
+      row.clear();
+      for (HYPRE_Int k = 0; k < size; ++k) row.emplace_back(columns[k], entries[k]);
+      HYPRE_ParCSRMatrixRestoreRow(A_par_, i, &size, &columns, &entries);
+      std::sort(row.begin(), row.end());
+      for (const auto& [column, value] : row) {
+        inner.push_back(column);
+        values.push_back(value);
+      }
+      outer.push_back(static_cast<int>(inner.size()));
+    }
+  }
+
+  // hypre's objects for A, its hierarchy and PCG, with b and x as the right-hand side and first guess.
+  void set_up(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, const Eigen::VectorXd& x_out, double tolerance) {
+    const int n = static_cast<int>(A_in.rows());
     // hypre reads the rows back to back: a matrix with free space gets a copy (kept for solve_again).
     compressed_ = SparseMatrixRM();
     if (!A_in.isCompressed()) {
@@ -326,7 +383,6 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                         reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
     HYPRE_ParCSRPCGSetup(h.pcg, A_par_, b_par_, x_par_);
-    return finish_solve(b_in, x_out, tolerance, report);
   }
 
  private:
@@ -357,6 +413,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   std::vector<int> kept_unknown_of_id_, kept_of_unknown_;
   int kept_rows_ = 0, kept_iteration_limit_ = 0;
   std::vector<double> kept_r_, kept_z_;
+  SparseMatrixRM loaded_;  // the kept hierarchy's matrix, read from a checkpoint
   HYPRE_ParCSRMatrix A_par_ = nullptr;
   HYPRE_ParVector b_par_ = nullptr, x_par_ = nullptr;
 };

@@ -152,6 +152,10 @@ class AutomaticSolver final : public PressureLinearSolver {
     return pick(A).solve_continued(A, b, x, ids, ids_end);
   }
   std::string name() const override { return small_->name() + " / " + large_->name(); }
+  void serialise(StateArchive& a) override {
+    small_->serialise(a);
+    large_->serialise(a);
+  }
 
  private:
   PressureLinearSolver& pick(const SparseMatrixRM& A) {

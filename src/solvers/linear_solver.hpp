@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "case/case.hpp"
+#include "common/state_stream.hpp"
 
 namespace lcmsph {
 
@@ -53,6 +54,9 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
     return solve(A, b, x);
   }
   virtual std::string name() const = 0;
+  // Checkpoints: what a later solve depends on (solve_continued's kept preconditioner); nothing for a
+  // solver whose every solve starts afresh.
+  virtual void serialise(StateArchive& a) { (void)a; }
 };
 
 // tolerance: relative residual target. automatic: CG where `unknowns` (the largest system expected)

@@ -10,8 +10,10 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "run_command.hpp"
+#include "solvers/linear_solver.hpp"
 
 namespace {
 
@@ -26,12 +28,18 @@ nlohmann::json summary_without_clock(const fs::path& dir) {
   return s;
 }
 
-void expect_identical_runs(const std::string& case_file, const std::string& end_time) {
+void expect_identical_runs(const std::string& case_file, const std::string& end_time,
+                           const std::vector<std::string>& sets = {}) {
   TempDir tmp;
   const fs::path first = tmp.path() / "first", again = tmp.path() / "again", one = tmp.path() / "one_thread";
   for (const auto& [dir, threads] : {std::pair{first, "2"}, std::pair{again, "2"}, std::pair{one, "1"}}) {
-    const auto r = run_lcmsph({"run", case_file, "--out", dir.string(), "--threads", threads, "--set",
-                               "simulation.end_time=" + end_time});
+    std::vector<std::string> args = {"run", case_file, "--out", dir.string(), "--threads", threads, "--set",
+                                     "simulation.end_time=" + end_time};
+    for (const std::string& set : sets) {
+      args.push_back("--set");
+      args.push_back(set);
+    }
+    const auto r = run_lcmsph(args);
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   for (const char* file : {"timeseries.csv", "fill_time.csv"}) {
@@ -46,6 +54,13 @@ void expect_identical_runs(const std::string& case_file, const std::string& end_
 
 TEST(Determinism, DarcyCase1IsBitIdenticalAcrossRunsAndThreadCounts) {
   expect_identical_runs(std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml", "1.0");
+}
+
+// The fixed-particle Darcy solver on AMG from the start, so that its kept hierarchies are in it too.
+TEST(Determinism, DarcyCvCase1IsBitIdenticalAcrossRunsAndThreadCounts) {
+  expect_identical_runs(std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml", "2.0",
+                        {"simulation.solver=\"darcy_cv\"",
+                         std::string("darcy.linear_solver=") + (lcmsph::amg_available() ? "\"amg\"" : "\"cg\"")});
 }
 
 TEST(Determinism, WcsphStripIsBitIdenticalAcrossRunsAndThreadCounts) {

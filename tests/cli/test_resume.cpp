@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "run_command.hpp"
+#include "solvers/linear_solver.hpp"
 
 extern char** environ;
 
@@ -193,6 +194,18 @@ TEST(Resume, DarcyCase1KilledAndResumedIsBitIdentical) {
       case_file.string(), {"simulation.end_time=3.0", "output.checkpoint_interval=0.1", "vent.bottom.close_when=\"arrival\""},
       30);
   std::printf("Darcy case 1: survived %d kill -9, %d SIGINT, %d SIGTERM, %d torn checkpoint\n", seen.kills,
+              seen.sigints, seen.sigterms, seen.torn);
+}
+
+// The fixed-particle Darcy solver: its operator and neighbour lists are built again on reading, its
+// fill fractions and pressures are read; the closing vent rebuilds the operator mid-run.
+TEST(Resume, DarcyCvCase1KilledAndResumedIsBitIdentical) {
+  const Interruptions seen = expect_resumed_run_identical(
+      std::string(LCMSPH_EXAMPLES) + "/darcy/case1_single_gate.toml",
+      {"simulation.solver=\"darcy_cv\"", "simulation.end_time=3.0", "output.checkpoint_interval=0.1",
+       "vent.bottom.close_when=\"arrival\"", std::string("darcy.linear_solver=") + (lcmsph::amg_available() ? "\"amg\"" : "\"cg\"")},
+      30);
+  std::printf("darcy_cv case 1: survived %d kill -9, %d SIGINT, %d SIGTERM, %d torn checkpoint\n", seen.kills,
               seen.sigints, seen.sigterms, seen.torn);
 }
 
