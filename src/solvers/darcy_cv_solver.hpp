@@ -29,6 +29,7 @@
 namespace lcmsph {
 
 inline constexpr std::int32_t kCavityNodeTag = -3;  // tag of a cavity node (kind resin once it holds some)
+inline constexpr double kFullNode = 1.0 - 1e-9;      // a cavity node this full joins the pressure domain
 
 class DarcyCvSolver final : public SolverCore {
  public:
@@ -59,6 +60,13 @@ class DarcyCvSolver final : public SolverCore {
   int body_near(std::size_t i) const;
   void solve_pressure();
   void fill_front();  // the front's fluxes, the step length, the fill, the vents' outflow
+  void mark_front_nodes();
+  void share_flux_to_the_front();
+  double front_inflows();
+  void vent_and_inject();
+  double pair_flux(std::size_t from, std::uint32_t k, std::size_t to) const;  // Q of list entry k
+  bool dry(std::size_t i) const { return particles_.tag[i] == kCavityNodeTag && !filled_[i]; }
+  bool is_ambient_node(std::size_t i) const { return particles_.kind[i] == ParticleKind::air && particles_.tag[i] >= 0; }
   double time_step(double fastest_fill_rate) const;
   void spill_overfill();
   void darcy_velocities_from_pressure();
