@@ -2,9 +2,8 @@
 // what the others hold, the solve from the last step's pressures, and the gates' fluxes from it.
 #include <cmath>
 
-#include <fmt/format.h>
-
 #include "solvers/darcy_cv_solver.hpp"
+#include "solvers/darcy_solution.hpp"
 
 namespace lcmsph {
 
@@ -170,19 +169,8 @@ void DarcyCvSolver::solve_pressure() {
                                          static_cast<int>(n + columns.size() + body_unknown_.size()));
   ++solves_;
   iterations_ += last_solve_.iterations;
-  if (!last_solve_.converged)
-    failure_ = fmt::format("the pressure solve did not converge at t = {:.6g} s ({} iterations, relative residual "
-                           "{:.3g}, {})", time_, last_solve_.iterations, last_solve_.relative_residual,
-                           last_solve_.method);
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const int u = roles_.unknown[i];
-    P.p[i] = (u >= 0 ? solution_[u] : 0.0) + roles_.offset[i];
-    if (P.kind[i] == ParticleKind::inlet && u >= 0) columns[static_cast<std::size_t>(P.tag[i])].pressure = solution_[u];
-  }
-  const std::vector<double> flux = flux_from_kind(P, lists_, conductance_, rho_g, ParticleKind::inlet, columns.size());
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    if (gates_.pressure_driven(k)) columns[k].flux = flux[k];
-  gates_.update_velocities();
+  if (!last_solve_.converged) failure_ = unconverged_solve_message(last_solve_, time_);
+  take_pressure_solution(P, roles_, solution_, lists_, conductance_, rho_g, gates_);
 }
 
 }  // namespace lcmsph

@@ -1,0 +1,28 @@
+#include "solvers/darcy_solution.hpp"
+
+#include <fmt/format.h>
+
+namespace lcmsph {
+
+void take_pressure_solution(Particles& P, const PressureRoles& roles, const Eigen::VectorXd& solution,
+                            const NeighbourLists& lists, const std::vector<double>& conductance, Vec2 rho_g,
+                            DarcyGates& gates) {
+  std::vector<GateColumn>& columns = gates.columns();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const int u = roles.unknown[i];
+    P.p[i] = (u >= 0 ? solution[u] : 0.0) + roles.offset[i];
+    if (P.kind[i] == ParticleKind::inlet && u >= 0) columns[static_cast<std::size_t>(P.tag[i])].pressure = solution[u];
+  }
+  const std::vector<double> flux = flux_from_kind(P, lists, conductance, rho_g, ParticleKind::inlet, columns.size());
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (gates.pressure_driven(k)) columns[k].flux = flux[k];
+  gates.update_velocities();
+}
+
+std::string unconverged_solve_message(const LinearSolveReport& report, double time) {
+  if (report.converged) return {};
+  return fmt::format("the pressure solve did not converge at t = {:.6g} s ({} iterations, relative residual {:.3g}, {})",
+                     time, report.iterations, report.relative_residual, report.method);
+}
+
+}  // namespace lcmsph
