@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "common/atomic_file.hpp"
@@ -59,15 +58,14 @@ long long step_of(const std::filesystem::path& file) {
 }  // namespace
 
 void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload) {
-  std::string bytes;
-  bytes.reserve(kHeaderSize + payload.size());
-  bytes.append(kMagic, sizeof(kMagic));
-  put<std::uint32_t>(bytes, kCheckpointFormatVersion);
-  put<std::uint32_t>(bytes, kByteOrderMark);
-  put<std::uint64_t>(bytes, payload.size());
-  put<std::uint32_t>(bytes, crc32_of(payload));
-  bytes.append(payload);
-  write_file_atomically(file, bytes);
+  std::string header;
+  header.reserve(kHeaderSize);
+  header.append(kMagic, sizeof(kMagic));
+  put<std::uint32_t>(header, kCheckpointFormatVersion);
+  put<std::uint32_t>(header, kByteOrderMark);
+  put<std::uint64_t>(header, payload.size());
+  put<std::uint32_t>(header, crc32_of(payload));
+  write_file_atomically(file, {header, payload});  // the payload is not copied behind the header
 }
 
 CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
@@ -77,7 +75,16 @@ CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
     result.problem = "cannot be opened";
     return result;
   }
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Read at its size in one piece: a checkpoint can be a large part of the run's memory.
+  std::string bytes;
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (file_size > 0) {
+    bytes.resize(static_cast<std::size_t>(file_size));
+    in.read(bytes.data(), file_size);
+    bytes.resize(static_cast<std::size_t>(in.gcount()));
+  }
   if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
     result.problem = bytes.size() < kHeaderSize ? fmt::format("torn: {} bytes, shorter than a header", bytes.size())
                                                 : "not an lcmsph checkpoint";
@@ -97,7 +104,8 @@ CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
   } else if (crc32_of(std::string_view(bytes).substr(kHeaderSize)) != crc) {
     result.problem = "corrupt: checksum mismatch";
   } else {
-    result.payload = bytes.substr(kHeaderSize);
+    bytes.erase(0, kHeaderSize);
+    result.payload = std::move(bytes);
   }
   return result;
 }

@@ -19,26 +19,14 @@ namespace {
   throw OutputError(fmt::format("cannot {} '{}': {}", what, file.string(), std::strerror(error)));
 }
 
-void write_whole_file(const std::filesystem::path& file, std::string_view contents) {
-  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("open for writing", file, errno);
+void write_all(int fd, std::string_view contents, const std::filesystem::path& file) {
   std::size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      fail("write", file, error);
-    }
+    if (n <= 0) fail("write", file, n < 0 ? errno : ENOSPC);
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) {
-    const int error = errno;
-    ::close(fd);
-    fail("flush to disk", file, error);
-  }
-  if (::close(fd) != 0) fail("close", file, errno);
 }
 
 }  // namespace
@@ -66,22 +54,47 @@ void create_output_directory(const std::filesystem::path& directory) {
 }
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view contents) {
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  try {
-    write_whole_file(tmp, contents);
-  } catch (...) {
-    std::error_code ignored;  // the write error is the one worth reporting
-    std::filesystem::remove(tmp, ignored);
-    throw;
-  }
-  if (::rename(tmp.c_str(), file.c_str()) != 0) {
+  write_file_atomically(file, {contents});
+}
+
+void write_file_atomically(const std::filesystem::path& file, std::initializer_list<std::string_view> pieces) {
+  AtomicFileWriter out(file);
+  for (const std::string_view piece : pieces) out.write(piece);
+  out.commit();
+}
+
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path file) : file_(std::move(file)), tmp_(file_) {
+  tmp_ += ".tmp";
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) fail("open for writing", tmp_, errno);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  std::error_code ignored;  // the error that ended the writing is the one worth reporting
+  std::filesystem::remove(tmp_, ignored);
+}
+
+void AtomicFileWriter::write(std::string_view piece) { write_all(fd_, piece, tmp_); }
+
+void AtomicFileWriter::commit() {
+  if (::fsync(fd_) != 0) fail("flush to disk", tmp_, errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
     const int error = errno;
     std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    fail(fmt::format("rename '{}' to", tmp.string()), file, error);
+    std::filesystem::remove(tmp_, ignored);
+    fail("close", tmp_, error);
   }
-  sync_directory(file.parent_path());
+  if (::rename(tmp_.c_str(), file_.c_str()) != 0) {
+    const int error = errno;
+    std::error_code ignored;
+    std::filesystem::remove(tmp_, ignored);
+    fail(fmt::format("rename '{}' to", tmp_.string()), file_, error);
+  }
+  sync_directory(file_.parent_path());
 }
 
 }  // namespace lcmsph

@@ -26,10 +26,30 @@ class CheckpointError : public std::runtime_error {
 
 class StateArchive {
  public:
-  StateArchive() = default;                                              // writes
+  // What a written state is for. A checkpoint is resumed, bit for bit. A fallback is a state this
+  // process may go back to and end with (the run loop's last sound state): what only makes a resume
+  // bit-identical (a kept preconditioner) can be left out of it, and is, since it can be as large as
+  // the rest of the state.
+  enum class Use : std::uint8_t { checkpoint, fallback };
+
+  StateArchive() = default;  // writes a checkpoint's state
+  // Writes a state for `use` into `buffer`'s storage: its bytes are dropped and its capacity kept, so
+  // that the state that replaces an earlier one of about its size does not grow a second copy.
+  explicit StateArchive(Use use, std::string buffer = {}) : use_(use), out_(std::move(buffer)) { out_.clear(); }
   explicit StateArchive(std::string_view bytes) : reading_(true), in_(bytes) {}  // reads `bytes`
+  // Counts the bytes a state for `use` takes and keeps none of them: the size to reserve before the
+  // state is written, so that a large one is not copied as its buffer grows.
+  static StateArchive counter(Use use) {
+    StateArchive a(use);
+    a.counting_ = true;
+    return a;
+  }
 
   bool loading() const { return reading_; }
+  // Writing: whether the state is for a checkpoint (see Use).
+  bool for_checkpoint() const { return use_ == Use::checkpoint; }
+  // Writing: room for `bytes` in all, so that a state of a known size is written without regrowing.
+  void reserve(std::size_t bytes) { out_.reserve(bytes); }
 
   // A named marker; reading, throws CheckpointError unless the next item is the marker `name`.
   void section(std::string_view name) {
@@ -44,7 +64,7 @@ class StateArchive {
   void value(T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     if (reading_) std::memcpy(&v, take(sizeof(T)), sizeof(T));
-    else out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    else put(reinterpret_cast<const char*>(&v), sizeof(T));
   }
 
   template <class T>
@@ -57,7 +77,7 @@ class StateArchive {
       v.resize(n);
       if (n > 0) std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
     } else if (n > 0) {
-      out_.append(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
+      put(reinterpret_cast<const char*>(v.data()), n * sizeof(T));
     }
   }
 
@@ -76,7 +96,7 @@ class StateArchive {
       if (n > in_.size() - position_) throw CheckpointError("checkpoint layout: text runs past the end");
       s.assign(take(n), n);
     } else {
-      out_.append(s);
+      put(s.data(), s.size());
     }
   }
 
@@ -98,13 +118,19 @@ class StateArchive {
     if (reading_ && !ok) throw CheckpointError("checkpoint layout: " + std::string(what));
   }
 
-  // Writing: the bytes so far.
+  // Writing: the bytes so far (none when counting), and their count.
   const std::string& bytes() const { return out_; }
+  std::size_t written() const { return counting_ ? counted_ : out_.size(); }
   std::string release() { return std::move(out_); }
   // Reading: whether every byte has been read.
   bool at_end() const { return position_ == in_.size(); }
 
  private:
+  void put(const char* data, std::size_t n) {
+    if (counting_) counted_ += n;
+    else out_.append(data, n);
+  }
+
   const char* take(std::size_t n) {
     if (n > in_.size() - position_) throw CheckpointError("checkpoint layout: value runs past the end");
     const char* start = in_.data() + position_;
@@ -113,6 +139,9 @@ class StateArchive {
   }
 
   bool reading_ = false;
+  Use use_ = Use::checkpoint;
+  bool counting_ = false;
+  std::size_t counted_ = 0;
   std::string out_;
   std::string_view in_;
   std::size_t position_ = 0;

@@ -296,17 +296,19 @@ class HypreAmgSolver final : public PressureLinearSolver {
   // on reading, hypre's set-up (sequential) gives the same hierarchy, and the run continues bit for bit.
   void serialise(StateArchive& a) override {
     a.section("amg kept hierarchy");
-    int rows = kept_rows_;
+    if (!a.loading()) {
+      write_kept_hierarchy(a);
+      return;
+    }
+    int rows = 0;
     a.value(rows);
     a.value(kept_iteration_limit_);
     a.values(kept_unknown_of_id_);
     std::vector<int> outer, inner;
     std::vector<double> values;
-    if (!a.loading() && rows > 0) kept_matrix_arrays(rows, outer, inner, values);
     a.values(outer);
     a.values(inner);
     a.values(values);
-    if (!a.loading()) return;
     kept_rows_ = 0;
     if (rows == 0) return;
     a.require(outer.size() == static_cast<std::size_t>(rows) + 1 && inner.size() == values.size() &&
@@ -321,24 +323,49 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
  private:
-  void kept_matrix_arrays(int rows, std::vector<int>& outer, std::vector<int>& inner, std::vector<double>& values) const {
-    outer.assign(1, 0);
+  // The kept matrix goes into the archive straight from hypre's rows, in the layout that
+  // StateArchive::values reads back (a count, then the entries): a copy of it first would double the
+  // memory a checkpoint takes. A fallback state leaves the hierarchy out (StateArchive::Use).
+  void write_kept_hierarchy(StateArchive& a) const {
+    int rows = a.for_checkpoint() ? kept_rows_ : 0;
+    int iteration_limit = kept_iteration_limit_;
+    a.value(rows);
+    a.value(iteration_limit);
+    std::vector<int> unknown_of_id = rows > 0 ? kept_unknown_of_id_ : std::vector<int>{};
+    a.values(unknown_of_id);
     std::vector<std::pair<int, double>> row;
+    std::uint64_t count = static_cast<std::uint64_t>(rows > 0 ? rows + 1 : 0);
+    a.value(count);
+    int entries = 0;
+    if (rows > 0) a.value(entries);
     for (int i = 0; i < rows; ++i) {
-      HYPRE_Int size = 0;
-      HYPRE_BigInt* columns = nullptr;
-      HYPRE_Complex* entries = nullptr;
-      HYPRE_ParCSRMatrixGetRow(A_par_, i, &size, &columns, &entries);
-      row.clear();
-      for (HYPRE_Int k = 0; k < size; ++k) row.emplace_back(columns[k], entries[k]);
-      HYPRE_ParCSRMatrixRestoreRow(A_par_, i, &size, &columns, &entries);
-      std::sort(row.begin(), row.end());
-      for (const auto& [column, value] : row) {
-        inner.push_back(column);
-        values.push_back(value);
-      }
-      outer.push_back(static_cast<int>(inner.size()));
+      entries += static_cast<int>(kept_row(i, row).size());
+      a.value(entries);
     }
+    const auto write_row_parts = [&](auto part) {
+      std::uint64_t n = static_cast<std::uint64_t>(entries);
+      a.value(n);
+      for (int i = 0; i < rows; ++i)
+        for (const auto& entry : kept_row(i, row)) {
+          auto v = part(entry);
+          a.value(v);
+        }
+    };
+    write_row_parts([](const std::pair<int, double>& e) { return e.first; });
+    write_row_parts([](const std::pair<int, double>& e) { return e.second; });
+  }
+
+  // Row i of the kept matrix, sorted by column as it was given to hypre (hypre puts the diagonal first).
+  const std::vector<std::pair<int, double>>& kept_row(int i, std::vector<std::pair<int, double>>& row) const {
+    HYPRE_Int size = 0;
+    HYPRE_BigInt* columns = nullptr;
+    HYPRE_Complex* entries = nullptr;
+    HYPRE_ParCSRMatrixGetRow(A_par_, i, &size, &columns, &entries);
+    row.clear();
+    for (HYPRE_Int k = 0; k < size; ++k) row.emplace_back(static_cast<int>(columns[k]), entries[k]);
+    HYPRE_ParCSRMatrixRestoreRow(A_par_, i, &size, &columns, &entries);
+    std::sort(row.begin(), row.end());
+    return row;
   }
 
   // hypre's objects for A, its hierarchy and PCG, with b and x as the right-hand side and first guess.

@@ -63,10 +63,15 @@ struct LoopState {
   }
 };
 
-std::string state_of(FillSolver& solver) {
-  StateArchive out;
+// The solver's state to go back to if the run turns unsound, written over `previous` (the one it
+// replaces, whose storage it reuses: a second copy of a large state would be the run's peak memory).
+void keep_fallback_state(FillSolver& solver, std::string& previous) {
+  const std::size_t last = previous.size();
+  StateArchive out(StateArchive::Use::fallback, std::move(previous));
+  out.reserve(last + last / 16);
   solver.serialise(out);
-  return out.release();
+  previous = out.release();
+  if (previous.capacity() > previous.size() + previous.size() / 4) previous.shrink_to_fit();  // the first one grew by doubling
 }
 
 void restore_state(FillSolver& solver, const std::string& state) {
@@ -138,7 +143,7 @@ class RunLoop {
       return;
     }
     loop_.previous_fraction = solver_.filled_fraction();
-    loop_.last_good = state_of(solver_);
+    keep_fallback_state(solver_, loop_.last_good);
     recorder_.sample(solver_);
     recorder_.snapshot(solver_);
     recorder_.track_fill(solver_);
@@ -294,7 +299,7 @@ class RunLoop {
       return false;
     }
     recorder_.track_fill(solver_);
-    loop_.last_good = state_of(solver_);
+    keep_fallback_state(solver_, loop_.last_good);
     return true;
   }
 
@@ -324,10 +329,16 @@ class RunLoop {
     return RunStatus::interrupted;
   }
 
+  // The state is counted before it is written, so that its buffer is taken once at its size: a
+  // checkpoint of a large run is a good part of its memory, and a buffer grown by doubling could be
+  // twice that.
   void write_checkpoint() {
-    StateArchive out;
     const double wall_before = loop_.wall_before;
     loop_.wall_before += seconds_since(wall_start_);  // what a resume adds its own wall time to
+    StateArchive size = StateArchive::counter(StateArchive::Use::checkpoint);
+    serialise(size);
+    StateArchive out;
+    out.reserve(size.written());
     serialise(out);
     loop_.wall_before = wall_before;
     last_checkpoint_ = checkpoints_.write(solver_.steps(), out.bytes());

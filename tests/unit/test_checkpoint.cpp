@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "checkpoint/checkpoint_file.hpp"
+#include "common/atomic_file.hpp"
 #include "sph/particles.hpp"
 #include "common/state_stream.hpp"
 
@@ -190,6 +191,71 @@ TEST_F(CheckpointTest, ArchiveReadsBackWhatItWroteThroughTheSameFunction) {
   EXPECT_EQ(back.a, original.a);
   EXPECT_EQ(back.list, original.list);
   EXPECT_EQ(back.nested, original.nested);
+}
+
+// The checkpoint's buffer is reserved at the size a counting pass finds (run_simulation): the count
+// must be the bytes the same function writes, and the counter must keep none of them.
+TEST_F(CheckpointTest, CounterCountsTheBytesAWriteTakes) {
+  std::vector<double> values(1000, 1.5);
+  std::vector<std::int32_t> ids{7, 8, 9};
+  std::string text = "a gate";
+  const auto write = [&](StateArchive& a) {
+    a.section("counted");
+    a.values(values);
+    a.values(ids);
+    a.text(text);
+    double one = 1.0;
+    a.value(one);
+  };
+  StateArchive counter = StateArchive::counter(StateArchive::Use::checkpoint);
+  write(counter);
+  StateArchive out;
+  write(out);
+  EXPECT_EQ(counter.written(), out.bytes().size());
+  EXPECT_TRUE(counter.bytes().empty());
+  EXPECT_EQ(out.written(), out.bytes().size());
+  EXPECT_GT(out.written(), 8000u);
+}
+
+// A fallback state is written into the storage of the one it replaces (run_simulation's last good
+// state), and says what it is for.
+TEST_F(CheckpointTest, FallbackArchiveReusesTheStorageItIsGiven) {
+  std::string previous(1 << 16, 'x');
+  const std::size_t capacity = previous.capacity();
+  StateArchive out(StateArchive::Use::fallback, std::move(previous));
+  EXPECT_FALSE(out.for_checkpoint());
+  EXPECT_TRUE(out.bytes().empty());
+  std::vector<double> values(100, 2.0);
+  out.values(values);
+  const std::string bytes = out.release();
+  EXPECT_EQ(bytes.size(), sizeof(std::uint64_t) + 100 * sizeof(double));
+  EXPECT_TRUE(StateArchive().for_checkpoint());
+  EXPECT_GE(capacity, std::size_t{1} << 16);
+}
+
+// Snapshots and checkpoints are written in pieces (common/atomic_file.hpp): a writer that never
+// commits (an exception part-way) leaves the old file as it was and no .tmp; one that commits leaves
+// the pieces in order.
+TEST_F(CheckpointTest, AtomicWriterInPiecesCommitsWholeOrLeavesTheOldFile) {
+  const fs::path file = dir_ / "snapshot.vtp";
+  write_bytes(file, "old");
+  {
+    AtomicFileWriter out(file);
+    out.write("half of a new ");
+  }
+  EXPECT_EQ(bytes_of(file), "old");
+  EXPECT_FALSE(fs::exists(dir_ / "snapshot.vtp.tmp"));
+  {
+    AtomicFileWriter out(file);
+    out.write("new ");
+    out.write(std::string(100000, 'z'));
+    out.write(" end");
+    out.commit();
+  }
+  EXPECT_EQ(bytes_of(file), "new " + std::string(100000, 'z') + " end");
+  EXPECT_FALSE(fs::exists(dir_ / "snapshot.vtp.tmp"));
+  write_file_atomically(file, {"header|", "payload"});
+  EXPECT_EQ(bytes_of(file), "header|payload");
 }
 
 TEST_F(CheckpointTest, ParticlesRoundTripInStorageOrder) {

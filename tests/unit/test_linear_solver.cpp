@@ -9,6 +9,7 @@
 
 #include <omp.h>
 
+#include "common/state_stream.hpp"
 #include "solvers/linear_solver.hpp"
 
 namespace lcmsph {
@@ -234,6 +235,36 @@ TEST(LinearSolver, ContinuedSolvesOfAGrowingDomainConvergeToTolerance) {
     std::printf("[ %s ] continued solves' iterations:", solver->name().c_str());
     for (int it : iterations) std::printf(" %d", it);
     std::printf("\n");
+  }
+}
+
+// The AMG solver keeps its hierarchy over continued solves; a checkpoint holds the hierarchy's matrix
+// (a resume must be bit-identical), a fallback state does not (it is as large as the rest of a run's
+// state, and the run only ends from it): one loaded from it sets up again and still converges.
+TEST(LinearSolver, FallbackStateLeavesTheKeptHierarchyOutAndStillSolves) {
+  if (!amg_available()) GTEST_SKIP() << "built without hypre";
+  const double tolerance = 1e-8;
+  auto solver = make_linear_solver(LinearSolverKind::amg, tolerance, 40000);
+  const PoissonProblem p = poisson_9point(120, 120);
+  std::vector<int> ids(static_cast<std::size_t>(p.A.rows()));
+  for (std::size_t u = 0; u < ids.size(); ++u) ids[u] = static_cast<int>(u);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(p.A.rows());
+  ASSERT_TRUE(solver->solve_continued(p.A, p.b, x, ids, static_cast<int>(ids.size())).converged);
+  StateArchive checkpoint, fallback(StateArchive::Use::fallback);
+  solver->serialise(checkpoint);
+  solver->serialise(fallback);
+  const std::size_t matrix_bytes = static_cast<std::size_t>(p.A.nonZeros()) * (sizeof(int) + sizeof(double));
+  EXPECT_GE(checkpoint.bytes().size(), matrix_bytes);
+  EXPECT_LT(fallback.bytes().size(), 1024u);
+  for (const std::string& bytes : {checkpoint.bytes(), fallback.bytes()}) {
+    auto loaded = make_linear_solver(LinearSolverKind::amg, tolerance, 40000);
+    StateArchive in(bytes);
+    loaded->serialise(in);
+    EXPECT_TRUE(in.at_end());
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(p.A.rows());
+    const LinearSolveReport r = loaded->solve_continued(p.A, p.b, y, ids, static_cast<int>(ids.size()));
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(max_error(y, p.u), 1e-5 * p.u.lpNorm<Eigen::Infinity>());
   }
 }
 
