@@ -90,7 +90,7 @@ double DarcyGates::continuation_depth(std::size_t column, Vec2 x) const {
 }
 
 void DarcyGates::cut_pairs_outside_gates(const Particles& P, const NeighbourLists& lists,
-                                         std::vector<double>& g) const {
+                                         PairConductances& g) const {
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static, 256)
   for (std::size_t i = 0; i < n; ++i) {

@@ -21,6 +21,7 @@
 #include "case/case.hpp"
 #include "geometry/mold.hpp"
 #include "geometry/seeding.hpp"
+#include "physics/darcy_pressure_system.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/particles.hpp"
 
@@ -79,7 +80,7 @@ class DarcyGates {
   // in effect a wider gate (case 1 at 1 mm: gate pressure -2.4 % of the finite-volume oracle; with it
   // +0.3 %). Ports (circle gates) are whole circles: nothing to cut.
   void cut_pairs_outside_gates(const Particles& particles, const NeighbourLists& lists,
-                               std::vector<double>& conductance) const;
+                               PairConductances& conductance) const;
   // A pressure gate while it is open (closed, it is a column of zero flux, as a velocity gate is).
   bool pressure_driven(std::size_t column) const {
     const std::size_t g = columns_[column].gate;

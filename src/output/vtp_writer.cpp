@@ -29,77 +29,58 @@ void append_little_endian(std::string& bytes, T value) {
   bytes.append(raw, sizeof(T));
 }
 
-std::string base64_encode(std::string_view bytes) {
-  static constexpr char alphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 3 <= bytes.size(); i += 3) {
-    const std::uint32_t triple = (std::uint32_t(std::uint8_t(bytes[i])) << 16) |
-                                 (std::uint32_t(std::uint8_t(bytes[i + 1])) << 8) |
-                                 std::uint32_t(std::uint8_t(bytes[i + 2]));
-    out += alphabet[(triple >> 18) & 63];
-    out += alphabet[(triple >> 12) & 63];
-    out += alphabet[(triple >> 6) & 63];
-    out += alphabet[triple & 63];
-  }
-  const std::size_t rest = bytes.size() - i;
-  if (rest > 0) {
-    std::uint32_t triple = std::uint32_t(std::uint8_t(bytes[i])) << 16;
-    if (rest == 2) triple |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
-    out += alphabet[(triple >> 18) & 63];
-    out += alphabet[(triple >> 12) & 63];
-    out += rest == 2 ? alphabet[(triple >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
+// Base64 of a byte stream given in pieces, written to the file in blocks: a snapshot's arrays are
+// encoded as they are read, never held whole (at a million particles the document is 120 MB).
+class Base64Writer {
+ public:
+  explicit Base64Writer(AtomicFileWriter& out) : out_(out) {}
 
-// VTK's uncompressed inline "binary" format: one base64 stream holding a UInt64 byte count followed
-// by the raw values. (Header and data are encoded together: VTK's reader decodes them as one stream.)
-template <class T>
-std::string encode_vtk_binary(const std::vector<T>& values) {
-  std::string bytes;
-  bytes.reserve(sizeof(std::uint64_t) + values.size() * sizeof(T));
-  append_little_endian(bytes, static_cast<std::uint64_t>(values.size() * sizeof(T)));
-  for (const T& v : values) append_little_endian(bytes, v);
-  return base64_encode(bytes);
-}
+  void put(std::string_view bytes) {
+    for (const char c : bytes) {
+      group_[grouped_++] = static_cast<std::uint8_t>(c);
+      if (grouped_ == 3) encode_group();
+    }
+    if (text_.size() >= kBlock) flush();
+  }
+
+  // The last group padded with '=', and everything written.
+  void finish() {
+    if (grouped_ > 0) {
+      const int rest = grouped_;
+      for (int k = grouped_; k < 3; ++k) group_[k] = 0;
+      encode_group();
+      text_[text_.size() - 1] = '=';
+      if (rest == 1) text_[text_.size() - 2] = '=';
+    }
+    flush();
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 1 << 16;
+
+  void encode_group() {
+    static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const std::uint32_t triple = (std::uint32_t(group_[0]) << 16) | (std::uint32_t(group_[1]) << 8) | group_[2];
+    for (const int shift : {18, 12, 6, 0}) text_ += alphabet[(triple >> shift) & 63];
+    grouped_ = 0;
+  }
+
+  void flush() {
+    out_.write(text_);
+    text_.clear();
+  }
+
+  AtomicFileWriter& out_;
+  std::uint8_t group_[3] = {0, 0, 0};
+  int grouped_ = 0;
+  std::string text_;
+};
 
 template <class T> constexpr std::string_view vtk_type_name();
 template <> constexpr std::string_view vtk_type_name<double>() { return "Float64"; }
 template <> constexpr std::string_view vtk_type_name<std::int64_t>() { return "Int64"; }
 template <> constexpr std::string_view vtk_type_name<std::int32_t>() { return "Int32"; }
 template <> constexpr std::string_view vtk_type_name<std::uint8_t>() { return "UInt8"; }
-
-// ---- arrays in VTK layout ---------------------------------------------------------------------
-
-// Interleaves two planar components into (a, b, 0) triples: VTK points and vectors are 3D.
-std::vector<double> as_xyz(const std::vector<double>& a, const std::vector<double>& b) {
-  std::vector<double> xyz;
-  xyz.reserve(3 * a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    xyz.push_back(a[i]);
-    xyz.push_back(b[i]);
-    xyz.push_back(0.0);
-  }
-  return xyz;
-}
-
-std::vector<std::uint8_t> kind_codes(const std::vector<ParticleKind>& kind) {
-  std::vector<std::uint8_t> codes(kind.size());
-  std::transform(kind.begin(), kind.end(), codes.begin(),
-                 [](ParticleKind k) { return static_cast<std::uint8_t>(k); });
-  return codes;
-}
-
-// Vertex cell i holds point i alone: connectivity 0..n-1, offsets (one past each cell's end) 1..n.
-std::vector<std::int64_t> counting(std::int64_t first, std::size_t n) {
-  std::vector<std::int64_t> values(n);
-  for (std::size_t i = 0; i < n; ++i) values[i] = first + static_cast<std::int64_t>(i);
-  return values;
-}
 
 void check_consistent(const Particles& particles) {
   const std::size_t n = particles.size();
@@ -111,63 +92,76 @@ void check_consistent(const Particles& particles) {
 
 // ---- XML --------------------------------------------------------------------------------------
 
-template <class T>
-void append_data_array(std::string& xml, std::string_view name, int components,
-                       const std::vector<T>& values) {
-  fmt::format_to(std::back_inserter(xml),
-                 "        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
-                 "format=\"binary\">{}</DataArray>\n",
-                 vtk_type_name<T>(), name, components, encode_vtk_binary(values));
+// One DataArray of `count` values value(0) .. value(count - 1), in VTK's uncompressed inline "binary"
+// format: one base64 stream of a UInt64 byte count followed by the raw values (header and data are
+// encoded together: VTK's reader decodes them as one stream).
+template <class T, class Value>
+void write_data_array(AtomicFileWriter& out, std::string_view name, int components, std::size_t count, Value value) {
+  out.write(fmt::format("        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"binary\">",
+                        vtk_type_name<T>(), name, components));
+  Base64Writer base64(out);
+  std::string bytes;
+  append_little_endian(bytes, static_cast<std::uint64_t>(count * sizeof(T)));
+  for (std::size_t i = 0; i < count; ++i) {
+    append_little_endian(bytes, static_cast<T>(value(i)));
+    if (bytes.size() >= 4096) {
+      base64.put(bytes);
+      bytes.clear();
+    }
+  }
+  base64.put(bytes);
+  base64.finish();
+  out.write("</DataArray>\n");
 }
 
-void append_point_data(std::string& xml, const Particles& particles, double pressure_datum) {
-  xml += "      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-  append_data_array(xml, "velocity", 3, as_xyz(particles.vx, particles.vy));
-  std::vector<double> pressure = particles.p;
-  for (double& p : pressure) p += pressure_datum;
-  append_data_array(xml, "pressure", 1, pressure);
-  append_data_array(xml, "density", 1, particles.rho);
-  append_data_array(xml, "mass", 1, particles.m);
-  append_data_array(xml, "kind", 1, kind_codes(particles.kind));
-  append_data_array(xml, "tag", 1, particles.tag);
-  xml += "      </PointData>\n";
+// VTK points and vectors are 3D: two planar components interleaved into (a, b, 0) triples.
+void write_xyz_array(AtomicFileWriter& out, std::string_view name, const std::vector<double>& a,
+                     const std::vector<double>& b) {
+  write_data_array<double>(out, name, 3, 3 * a.size(), [&](std::size_t k) {
+    const std::size_t i = k / 3;
+    return k % 3 == 0 ? a[i] : k % 3 == 1 ? b[i] : 0.0;
+  });
 }
 
-void append_points_and_verts(std::string& xml, const Particles& particles) {
-  const std::size_t n = particles.size();
-  xml += "      <Points>\n";
-  append_data_array(xml, "Points", 3, as_xyz(particles.x, particles.y));
-  xml += "      </Points>\n";
-  xml += "      <Verts>\n";
-  append_data_array(xml, "connectivity", 1, counting(0, n));
-  append_data_array(xml, "offsets", 1, counting(1, n));
-  xml += "      </Verts>\n";
+void write_point_data(AtomicFileWriter& out, const Particles& P, double pressure_datum) {
+  const std::size_t n = P.size();
+  out.write("      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n");
+  write_xyz_array(out, "velocity", P.vx, P.vy);
+  write_data_array<double>(out, "pressure", 1, n, [&](std::size_t i) { return P.p[i] + pressure_datum; });
+  write_data_array<double>(out, "density", 1, n, [&](std::size_t i) { return P.rho[i]; });
+  write_data_array<double>(out, "mass", 1, n, [&](std::size_t i) { return P.m[i]; });
+  write_data_array<std::uint8_t>(out, "kind", 1, n, [&](std::size_t i) { return static_cast<std::uint8_t>(P.kind[i]); });
+  write_data_array<std::int32_t>(out, "tag", 1, n, [&](std::size_t i) { return P.tag[i]; });
+  out.write("      </PointData>\n");
 }
 
-std::string vtp_document(const Particles& particles, double time, double pressure_datum) {
-  const std::size_t n = particles.size();
-  std::string xml;
-  xml += "<?xml version=\"1.0\"?>\n";
-  xml += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n";
-  xml += "  <PolyData>\n";
+// Vertex cell i holds point i alone: connectivity 0..n-1, offsets (one past each cell's end) 1..n.
+void write_points_and_verts(AtomicFileWriter& out, const Particles& P) {
+  const std::size_t n = P.size();
+  out.write("      <Points>\n");
+  write_xyz_array(out, "Points", P.x, P.y);
+  out.write("      </Points>\n      <Verts>\n");
+  write_data_array<std::int64_t>(out, "connectivity", 1, n, [](std::size_t i) { return static_cast<std::int64_t>(i); });
+  write_data_array<std::int64_t>(out, "offsets", 1, n, [](std::size_t i) { return static_cast<std::int64_t>(i) + 1; });
+  out.write("      </Verts>\n");
+}
+
+void write_vtp_document(AtomicFileWriter& out, const Particles& particles, double time, double pressure_datum) {
+  out.write("<?xml version=\"1.0\"?>\n"
+            "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            "  <PolyData>\n");
   // Lets ParaView show the time of a single frame opened without the .pvd.
-  fmt::format_to(std::back_inserter(xml),
-                 "    <FieldData>\n"
-                 "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
-                 "format=\"ascii\">{}</DataArray>\n"
-                 "    </FieldData>\n",
-                 time);
-  fmt::format_to(std::back_inserter(xml),
-                 "    <Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
-                 "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-                 n);
-  append_point_data(xml, particles, pressure_datum);
-  append_points_and_verts(xml, particles);
-  xml += "    </Piece>\n";
-  xml += "  </PolyData>\n";
-  xml += "</VTKFile>\n";
-  return xml;
+  out.write(fmt::format("    <FieldData>\n"
+                        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+                        "format=\"ascii\">{}</DataArray>\n"
+                        "    </FieldData>\n",
+                        time));
+  out.write(fmt::format("    <Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
+                        "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+                        particles.size()));
+  write_point_data(out, particles, pressure_datum);
+  write_points_and_verts(out, particles);
+  out.write("    </Piece>\n  </PolyData>\n</VTKFile>\n");
 }
 
 std::string xml_attribute_escaped(std::string_view text) {
@@ -189,7 +183,9 @@ std::string xml_attribute_escaped(std::string_view text) {
 void write_vtp(const std::filesystem::path& file, const Particles& particles, double time,
                double pressure_datum) {
   check_consistent(particles);
-  write_file_atomically(file, vtp_document(particles, time, pressure_datum));
+  AtomicFileWriter out(file);
+  write_vtp_document(out, particles, time, pressure_datum);
+  out.commit();
 }
 
 PvdCollection::PvdCollection(std::filesystem::path pvd_file) : pvd_file_(std::move(pvd_file)) {

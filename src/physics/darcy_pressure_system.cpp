@@ -1,7 +1,10 @@
 #include "physics/darcy_pressure_system.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "physics/directional_mobility.hpp"
 
@@ -54,7 +57,7 @@ bool is_wall(const Particles& P, std::size_t i) { return P.kind[i] == ParticleKi
 void pair_conductances(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
                        const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
                        const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
-                       std::vector<double>& g) {
+                       PairConductances& g) {
   g.assign(lists.indices.size(), 0.0);
   const std::size_t n = P.size();
   const bool anisotropic = !directional.empty(), corrected = !moment.empty();
@@ -159,7 +162,7 @@ void sort_row(int* col, double* val, int count) {
 struct RowSources {
   const Particles& P;
   const NeighbourLists& lists;
-  const std::vector<double>& g;
+  const PairConductances& g;
   const PressureRoles& roles;
   const TiedParticles& tied;
   Vec2 rho_g;
@@ -209,41 +212,79 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
   return count;
 }
 
-// The rows, built in room of their largest size, packed into A.
-void pack_rows(const std::vector<int>& columns, const std::vector<double>& values, const std::vector<std::size_t>& room,
-               const std::vector<int>& used, PressureMatrix& A) {
+// A's storage with room for `entries` (and a tenth more, as the filled region grows): storage too
+// small is freed before the new is taken, so that the old matrix and the new never take memory
+// together (they are the largest arrays of a large run).
+void make_room(PressureMatrix& A, std::size_t m, std::size_t entries) {
+  A.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));  // no entries; the storage stays
+  if (static_cast<std::size_t>(A.data().allocatedSize()) < entries) A.data().squeeze();  // frees it
+  A.data().resize(static_cast<Eigen::Index>(entries), 0.1);
+}
+
+// The most entries each row can have: the diagonal and every pair of its particles that couples it to
+// another unknown (a pair to a particle of a tied unknown counts once per pair, so rows next to a gate
+// column have room to spare). Rows holding a pair to a fixed pressure have fewer entries than their lists.
+std::vector<std::size_t> row_room(const NeighbourLists& lists, const PairConductances& g, const PressureRoles& roles,
+                                  const TiedParticles& tied) {
+  const std::size_t m = roles.unknowns;
+  std::vector<std::size_t> room(m + 1, 0);
+#pragma omp parallel for schedule(static, 1024)
+  for (std::size_t u = 0; u < m; ++u) {
+    std::size_t r = 1;
+    for (std::uint32_t t = tied.start[u]; t < tied.start[u + 1]; ++t) {
+      const std::uint32_t i = tied.tied[t];
+      for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k)
+        r += g[k] != 0.0 && roles.unknown[lists.indices[k]] >= 0;
+    }
+    room[u + 1] = r;
+  }
+  for (std::size_t u = 0; u < m; ++u) room[u + 1] += room[u];
+  return room;
+}
+
+// The rows were built at the start of their room (room[u], the most they can hold); they are moved
+// down onto each other. Each thread first packs its own block of rows within the block's room, then
+// the blocks move down in order: a block's place may overlap the room of the one before it.
+void pack_rows_in_place(const std::vector<std::size_t>& room, const std::vector<int>& used, PressureMatrix& A) {
   const std::size_t m = used.size();
-  A.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
-  std::size_t nonzeros = 0;
-  for (std::size_t u = 0; u < m; ++u) nonzeros += static_cast<std::size_t>(used[u]);
-  A.resizeNonZeros(static_cast<Eigen::Index>(nonzeros));
   int* outer = A.outerIndexPtr();
   outer[0] = 0;
   for (std::size_t u = 0; u < m; ++u) outer[u + 1] = outer[u] + used[u];
   int* inner = A.innerIndexPtr();
   double* value = A.valuePtr();
-#pragma omp parallel for schedule(static, 512)
-  for (std::size_t u = 0; u < m; ++u) {
-    std::copy_n(columns.data() + room[u], used[u], inner + outer[u]);
-    std::copy_n(values.data() + room[u], used[u], value + outer[u]);
+  const auto move_entries = [&](std::size_t to, std::size_t from, std::size_t count) {
+    if (to == from || count == 0) return;
+    std::memmove(inner + to, inner + from, count * sizeof(int));
+    std::memmove(value + to, value + from, count * sizeof(double));
+  };
+  const std::size_t blocks = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  const auto block_start = [&](std::size_t b) { return m * b / blocks; };
+#pragma omp parallel for schedule(static, 1)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t first = block_start(b);
+    for (std::size_t u = first; u < block_start(b + 1); ++u)
+      move_entries(room[first] + static_cast<std::size_t>(outer[u] - outer[first]), room[u],
+                   static_cast<std::size_t>(used[u]));
   }
+  for (std::size_t b = 1; b < blocks; ++b) {
+    const std::size_t first = block_start(b), end = block_start(b + 1);
+    move_entries(static_cast<std::size_t>(outer[first]), room[first], static_cast<std::size_t>(outer[end] - outer[first]));
+  }
+  A.resizeNonZeros(outer[m]);  // a smaller size: the storage stays
 }
 
 }  // namespace
 
-void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,
+void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, const PairConductances& g,
                               const PressureRoles& roles, Vec2 rho_g, PressureMatrix& A, Eigen::VectorXd& b) {
   const std::size_t m = roles.unknowns;
   const TiedParticles tied = particles_of_unknowns(roles, P.size());
-  // Room per row: its particles' list lengths plus the diagonal.
-  std::vector<std::size_t> room(m + 1, 0);
-  for (std::size_t u = 0; u < m; ++u) {
-    std::size_t r = 1;
-    for (std::uint32_t t = tied.start[u]; t < tied.start[u + 1]; ++t) r += lists.count(tied.tied[t]);
-    room[u + 1] = room[u] + r;
-  }
-  std::vector<int> columns(room[m]);
-  std::vector<double> values(room[m]);
+  // The rows are built straight into A's storage, in room of their largest size, and then packed:
+  // a separate array of that room would take as much memory again as A.
+  const std::vector<std::size_t> room = row_room(lists, g, roles, tied);
+  make_room(A, m, room[m]);
+  int* columns = A.innerIndexPtr();
+  double* values = A.valuePtr();
   std::vector<int> used(m, 0);
   b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m));
   const RowSources sources{P, lists, g, roles, tied, rho_g};
@@ -252,13 +293,12 @@ void assemble_pressure_system(const Particles& P, const NeighbourLists& lists, c
     std::vector<int> slot(m, -1);
 #pragma omp for schedule(static, 256)
     for (std::size_t u = 0; u < m; ++u)
-      used[u] = build_row(sources, u, columns.data() + room[u], values.data() + room[u], b[static_cast<Eigen::Index>(u)],
-                          slot);
+      used[u] = build_row(sources, u, columns + room[u], values + room[u], b[static_cast<Eigen::Index>(u)], slot);
   }
-  pack_rows(columns, values, room, used, A);
+  pack_rows_in_place(room, used, A);
 }
 
-std::vector<double> flux_from_kind(const Particles& P, const NeighbourLists& lists, const std::vector<double>& g,
+std::vector<double> flux_from_kind(const Particles& P, const NeighbourLists& lists, const PairConductances& g,
                                    Vec2 rho_g, ParticleKind kind, std::size_t tags) {
   std::vector<double> flux(tags, 0.0);
   const std::size_t n = P.size();

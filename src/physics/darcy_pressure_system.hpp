@@ -58,6 +58,11 @@ struct PressureRoles {
 void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                        double self_weight, double lattice_sum, std::vector<double>& volume);
 
+// g_ij per list entry, in single precision: with the neighbour lists the largest per-pair array of a
+// large run (8 of its 12 bytes in double), and 7 digits lie far below the discretisation's error; the
+// sums that use it are in double.
+using PairConductances = std::vector<float>;
+
 // g_ij for every list entry (CSR, aligned with lists.indices); 0 for pairs that take no part.
 // `directional` empty: every particle isotropic with k = mobility[i]. Otherwise the per-particle B of
 // directional_mobility.hpp, and k_ij the harmonic mean of the two ends' k(e_ij) = (e.B.e)^-2.
@@ -66,7 +71,7 @@ void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, 
 void pair_conductances(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                        const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
                        const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
-                       std::vector<double>& g);
+                       PairConductances& g);
 
 // The second moment of the isotropic Laplacian's weights about each resin particle, in units of the
 // lattice's, M_i = kappa sum_j V_j max(0, -W'/r) r_ij (x) r_ij over its whole list (the identity on the
@@ -81,12 +86,12 @@ void spacing_moments(const Particles& particles, const NeighbourLists& lists, co
 using PressureMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 // Assembles A x = b from the pairs (each once) whose ends are not both known.
-void assemble_pressure_system(const Particles& particles, const NeighbourLists& lists, const std::vector<double>& g,
+void assemble_pressure_system(const Particles& particles, const NeighbourLists& lists, const PairConductances& g,
                               const PressureRoles& roles, Vec2 rho_g, PressureMatrix& A, Eigen::VectorXd& b);
 
 // Net flux out of the particles of `kind` (which must have neighbour lists) into all particles of other
 // kinds, summed per tag: for gate buffers (tag = column) the flux of each column into the mold.
-std::vector<double> flux_from_kind(const Particles& particles, const NeighbourLists& lists, const std::vector<double>& g,
+std::vector<double> flux_from_kind(const Particles& particles, const NeighbourLists& lists, const PairConductances& g,
                                    Vec2 rho_g, ParticleKind kind, std::size_t tags);
 
 }  // namespace lcmsph

@@ -141,6 +141,10 @@ void DarcyCvSolver::build_operator() {
   }
   pair_conductances(P, lists_, kernels, preform_fields_.mobility, directional, {}, volume,
                     laplacian_normalisation(kernel_, dx), conductance_);
+  // From here on only the regions and porosities are read (the velocities take K from the region): the
+  // per-particle copies of the regions' tensors would be a twentieth of a large run's memory.
+  for (auto* v : {&preform_fields_.mobility_tensor, &preform_fields_.resistance}) std::vector<Tensor2>().swap(*v);
+  std::vector<double>().swap(preform_fields_.mobility);
   gates_.cut_pairs_outside_gates(P, lists_, conductance_);
   filled_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) filled_[i] = P.tag[i] == kCavityNodeTag && fill_[i] >= kFullNode;

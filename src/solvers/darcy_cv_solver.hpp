@@ -79,7 +79,7 @@ class DarcyCvSolver final : public SolverCore {
   std::vector<Tensor2> region_directional_;
   AirLattice air_;
   NeighbourLists lists_;
-  std::vector<double> conductance_;
+  PairConductances conductance_;
   ParticlePreformFields preform_fields_;
   std::vector<double> fill_, inflow_, front_scale_;  // per particle
   std::vector<std::uint8_t> at_front_;

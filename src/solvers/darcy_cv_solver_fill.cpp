@@ -222,7 +222,7 @@ void DarcyCvSolver::darcy_velocities_from_pressure() {
     if (!(det > 0.0)) continue;
     const double ex = (myy * gx - mxy * gy) / det, ey = (mxx * gy - mxy * gx) / det;
     pressure_gradient_[i] = std::hypot(ex + rho_g.x, ey + rho_g.y);
-    const Tensor2& k = preform_fields_.mobility_tensor[i];
+    const Tensor2& k = preform_.regions()[preform_fields_.region[i]].mobility;
     const double inv_eps = 1.0 / preform_fields_.porosity[i];
     P.vx[i] = -inv_eps * (k.xx * ex + k.xy * ey);
     P.vy[i] = -inv_eps * (k.xy * ex + k.yy * ey);

@@ -5,7 +5,7 @@
 namespace lcmsph {
 
 void take_pressure_solution(Particles& P, const PressureRoles& roles, const Eigen::VectorXd& solution,
-                            const NeighbourLists& lists, const std::vector<double>& conductance, Vec2 rho_g,
+                            const NeighbourLists& lists, const PairConductances& conductance, Vec2 rho_g,
                             DarcyGates& gates) {
   std::vector<GateColumn>& columns = gates.columns();
   for (std::size_t i = 0; i < P.size(); ++i) {

@@ -17,7 +17,7 @@
 namespace lcmsph {
 
 void take_pressure_solution(Particles& particles, const PressureRoles& roles, const Eigen::VectorXd& solution,
-                            const NeighbourLists& lists, const std::vector<double>& conductance, Vec2 rho_g,
+                            const NeighbourLists& lists, const PairConductances& conductance, Vec2 rho_g,
                             DarcyGates& gates);
 
 // Empty when the solve converged; else the one-line reason, at simulated time `time`.

@@ -100,7 +100,8 @@ class DarcySolver final : public SolverCore {
   std::vector<Tensor2> shift_anisotropy_;  // per particle k / sqrt(det k) (empty when all are isotropic)
   std::vector<Tensor2> spacing_moment_;  // per particle (empty unless the porosity varies)
   bool scheduled_gates_ = false;  // some gate opens, closes or ramps (boundary/gate_schedule)
-  std::vector<double> conductance_, volume_;
+  PairConductances conductance_;
+  std::vector<double> volume_;
   PressureRoles roles_;
   PressureMatrix matrix_;
   Eigen::VectorXd rhs_, solution_, density_excess_, density_potential_;

@@ -75,13 +75,19 @@ TEST(DarcyLaplacian, KernelSumVolumesAreTheLatticeCellAndFollowACompression) {
   }
 }
 
+// The conductances are stored in single precision (PairConductances), each within 6e-8 of its value;
+// the sums below cancel terms of size x_i dx against the dx^2 of the result, up to 20 times larger in
+// this block, so they hold to about 1e-6 of the result (in double they held to 1e-9).
+constexpr double kStoredConductance = 1e-6;
+
 TEST(DarcyLaplacian, ConductancesGiveTheLaplacianOfAQuadraticField) {
   // sum_j g_ij (p_j - p_i) = V_i div(k grad p) = 2 k V_i for p = x^2 (and for p = y^2), on the lattice.
   const Kernel kernel(KernelType::quartic, 1.5 * kDx, 2);
   const Particles P = block(20, 1.0);
   const Pairs p = pairs(P, kernel);
   const double k = 1e-8;  // K / mu, m^2 / (Pa s)
-  std::vector<double> volume, g;
+  std::vector<double> volume;
+  PairConductances g;
   laplacian_volumes(P, p.lists, p.kernels, kernel.value(0.0), lattice_kernel_sum(kernel, kDx), volume);
   pair_conductances(P, p.lists, p.kernels, std::vector<double>(P.size(), k), {}, {}, volume,
                     laplacian_normalisation(kernel, kDx), g);
@@ -93,8 +99,8 @@ TEST(DarcyLaplacian, ConductancesGiveTheLaplacianOfAQuadraticField) {
       lx += g[e] * (P.x[j] * P.x[j] - P.x[i] * P.x[i]);
       ly += g[e] * (P.y[j] * P.y[j] - P.y[i] * P.y[i]);
     }
-    EXPECT_NEAR(lx, 2.0 * k * volume[i], 1e-9 * 2.0 * k * volume[i]);
-    EXPECT_NEAR(ly, 2.0 * k * volume[i], 1e-9 * 2.0 * k * volume[i]);
+    EXPECT_NEAR(lx, 2.0 * k * volume[i], kStoredConductance * 2.0 * k * volume[i]);
+    EXPECT_NEAR(ly, 2.0 * k * volume[i], kStoredConductance * 2.0 * k * volume[i]);
   }
 }
 
@@ -109,7 +115,8 @@ TEST(DarcyLaplacian, AnisotropicConductancesGiveTheTensorLaplacianOfQuadraticFie
     const Tensor2 k = principal_tensor(k1, k2, angle);
     const std::optional<Tensor2> B = calibrate_directional_mobility(kernel, kDx, k);
     ASSERT_TRUE(B.has_value());
-    std::vector<double> volume, g;
+    std::vector<double> volume;
+    PairConductances g;
     laplacian_volumes(P, p.lists, p.kernels, kernel.value(0.0), lattice_kernel_sum(kernel, kDx), volume);
     pair_conductances(P, p.lists, p.kernels, std::vector<double>(P.size(), 0.0), std::vector<Tensor2>(P.size(), *B), {},
                       volume, laplacian_normalisation(kernel, kDx), g);
@@ -124,9 +131,9 @@ TEST(DarcyLaplacian, AnisotropicConductancesGiveTheTensorLaplacianOfQuadraticFie
         lxy += g[e] * (P.x[j] * P.y[j] - P.x[i] * P.y[i]);
       }
       const double scale = 2.0 * std::max(k.xx, k.yy) * volume[i];
-      EXPECT_NEAR(lxx, 2.0 * k.xx * volume[i], 1e-9 * scale) << angle;
-      EXPECT_NEAR(lyy, 2.0 * k.yy * volume[i], 1e-9 * scale) << angle;
-      EXPECT_NEAR(lxy, 2.0 * k.xy * volume[i], 1e-9 * scale) << angle;
+      EXPECT_NEAR(lxx, 2.0 * k.xx * volume[i], kStoredConductance * scale) << angle;
+      EXPECT_NEAR(lyy, 2.0 * k.yy * volume[i], kStoredConductance * scale) << angle;
+      EXPECT_NEAR(lxy, 2.0 * k.xy * volume[i], kStoredConductance * scale) << angle;
       ++checked;
     }
     EXPECT_GT(checked, 40);
