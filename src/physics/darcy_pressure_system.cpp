@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "physics/directional_mobility.hpp"
+#include "physics/pressure_rows.hpp"
 
 namespace lcmsph {
 
@@ -122,14 +123,6 @@ void spacing_moments(const Particles& P, const NeighbourLists& lists, const Pair
 // of two listed particles is thus seen from both ends, with the same g (pair_conductances and the gate
 // cut are symmetric), which keeps the matrix symmetric; a listless end (a ghost) is a known value.
 // Rows are independent, so they are built in parallel.
-namespace {
-
-// The particles tied to each unknown, by a counting sort: those of unknown u are
-// tied[start[u]] .. tied[start[u + 1] - 1], in storage order.
-struct TiedParticles {
-  std::vector<std::uint32_t> start, tied;
-};
-
 TiedParticles particles_of_unknowns(const PressureRoles& roles, std::size_t n) {
   const std::size_t m = roles.unknowns;
   TiedParticles t{std::vector<std::uint32_t>(m + 1, 0), {}};
@@ -142,6 +135,8 @@ TiedParticles particles_of_unknowns(const PressureRoles& roles, std::size_t n) {
     if (roles.unknown[i] >= 0) t.tied[fill[static_cast<std::size_t>(roles.unknown[i])]++] = static_cast<std::uint32_t>(i);
   return t;
 }
+
+namespace {
 
 // Sorted column indices (CSR as Eigen keeps it): an insertion sort of a short row.
 void sort_row(int* col, double* val, int count) {
@@ -158,48 +153,27 @@ void sort_row(int* col, double* val, int count) {
   }
 }
 
-// What the rows are built from.
-struct RowSources {
-  const Particles& P;
-  const NeighbourLists& lists;
-  const PairConductances& g;
-  const PressureRoles& roles;
-  const TiedParticles& tied;
-  Vec2 rho_g;
-};
+}  // namespace
 
-// Unknown u's row into col / val (diagonal first, then its columns sorted) and its right-hand side;
-// returns the row's length. `slot`: where each column sits in the row being built (-1 elsewhere, as it
-// is left).
 int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs_out, std::vector<int>& slot) {
-  const auto& [P, lists, g, roles, t, rho_g] = from;
+  const PressureRoles& roles = from.roles;
   int count = 1;
   col[0] = static_cast<int>(u);
   val[0] = u < roles.storage.size() ? roles.storage[u] : 0.0;
   // A local sum: through rhs_out every store to val (a double, which may alias it) would reload it.
   double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
-  for (std::uint32_t s = t.start[u]; s < t.start[u + 1]; ++s) {
-    const std::uint32_t i = t.tied[s];
-    for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-      if (g[k] == 0.0) continue;
-      const std::uint32_t j = lists.indices[k];
-      const int uj = roles.unknown[j];
-      if (uj == static_cast<int>(u)) continue;  // two buffer particles of one column
-      const double gij = g[k];
-      // Energy 1/2 g (p_i - p_j - gamma)^2 with p = x_u + offset.
-      const double c = roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
-      val[0] += gij;
-      rhs -= gij * c;
-      if (uj < 0) continue;
-      int& at = slot[static_cast<std::size_t>(uj)];
-      if (at < 0) {
-        at = count++;
-        col[at] = uj;
-        val[at] = 0.0;
-      }
-      val[at] -= gij;
+  for_each_pair_of(from, u, [&](std::uint32_t i, std::uint32_t j, int uj, double gij) {
+    val[0] += gij;
+    rhs -= gij * known_pressure_drop(from, i, j);
+    if (uj < 0) return;
+    int& at = slot[static_cast<std::size_t>(uj)];
+    if (at < 0) {
+      at = count++;
+      col[at] = uj;
+      val[at] = 0.0;
     }
-  }
+    val[at] -= gij;
+  });
   for (int e = 1; e < count; ++e) slot[static_cast<std::size_t>(col[e])] = -1;
   // An unknown with no pair (a column whose buffer touches nothing yet) keeps x = 0 by an identity
   // row, so that the matrix stays definite.
@@ -211,6 +185,8 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
   sort_row(col, val, count);
   return count;
 }
+
+namespace {
 
 // A's storage with room for `entries` (and a tenth more, as the filled region grows): storage too
 // small is freed before the new is taken, so that the old matrix and the new never take memory

@@ -19,6 +19,7 @@
 #include "boundary/darcy_gates.hpp"
 #include "common/phase_timer.hpp"
 #include "physics/darcy_pressure_system.hpp"
+#include "physics/pair_pressure_system.hpp"
 #include "physics/particle_preform.hpp"
 #include "solvers/linear_solver.hpp"
 #include "solvers/solver_core.hpp"
@@ -94,7 +95,7 @@ class DarcyCvSolver final : public SolverCore {
   std::vector<int> body_unknown_;
   std::size_t first_body_unknown_ = 0;  // this step's unknowns from here on are bodies of trapped air
   PressureRoles roles_;
-  PressureMatrix matrix_;
+  PairPressureSystem system_;
   Eigen::VectorXd rhs_, solution_;
   std::vector<int> unknown_id_;  // per unknown: its id for PressureLinearSolver::solve_continued
   std::unique_ptr<PressureLinearSolver> linear_;

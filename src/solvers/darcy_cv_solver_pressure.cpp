@@ -141,7 +141,7 @@ void DarcyCvSolver::solve_pressure() {
   const Vec2 rho_g = model.rest_density * model.gravity;
   {
     ScopedPhase timer(phase_times_, "assembly");
-    assemble_pressure_system(P, lists_, conductance_, roles_, rho_g, matrix_, rhs_);
+    system_.prepare(P, lists_, conductance_, roles_, rho_g, rhs_);  // no matrix: see pair_pressure_system.hpp
   }
   ScopedPhase timer(phase_times_, "pressure_solve");
   std::vector<GateColumn>& columns = gates_.columns();
@@ -165,7 +165,7 @@ void DarcyCvSolver::solve_pressure() {
   }
   for (std::size_t b = 0; b < body_unknown_.size(); ++b)
     if (body_unknown_[b] >= 0) unknown_id_[static_cast<std::size_t>(body_unknown_[b])] = static_cast<int>(n + columns.size() + b);
-  last_solve_ = linear_->solve_continued(matrix_, rhs_, solution_, unknown_id_,
+  last_solve_ = linear_->solve_continued(system_, rhs_, solution_, unknown_id_,
                                          static_cast<int>(n + columns.size() + body_unknown_.size()));
   ++solves_;
   iterations_ += last_solve_.iterations;

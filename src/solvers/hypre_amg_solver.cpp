@@ -166,7 +166,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
   LinearSolveReport solve_again(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
-    if (!last_ || b.size() != matrix_->rows())
+    if (!last_ || matrix_ == nullptr || b.size() != matrix_->rows())
       throw std::invalid_argument("linear solve_again: no matrix of that size was solved before");
     LinearSolveReport report;
     report.method = name();
@@ -181,7 +181,8 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_IJVectorSetValues(last_->b, n, indices_.data(), b.data());
     HYPRE_IJVectorSetValues(last_->x, n, indices_.data(), x.data());
     HYPRE_PCGSetTol(last_->pcg, tolerance);
-    return finish_solve(b, x, tolerance, report);  // no setup: the hierarchy of the last matrix
+    // no setup: the hierarchy of the last matrix
+    return finish_solve(CsrOperator(matrix_->isCompressed() ? *matrix_ : compressed_), b, x, tolerance, report);
   }
 
   // The fixed-particle solver's systems keep their operator and grow a few rows a step; their first
@@ -189,7 +190,9 @@ class HypreAmgSolver final : public PressureLinearSolver {
   // preconditions them (4-5 iterations): its V-cycle on the unknowns it knew, the diagonal on the new.
   // It is kept while the system has at most 10 % unknowns it did not know and converges within the
   // limits above; the panel at 2.5 mm: the solves 44 and 34 s against 58 and 60 s set up every step.
-  LinearSolveReport solve_continued(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+  // A is used through its action and rows only: hypre's copy of it, made at the set-up, is the one
+  // matrix held (the fixed-particle solver passes an operator that holds none).
+  LinearSolveReport solve_continued(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                     const std::vector<int>& ids, int ids_end) override {
     if (kept_usable(A, ids, ids_end)) {
       const LinearSolveReport report = pcg_on_kept_hierarchy(A, b, x);
@@ -207,7 +210,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   std::string name() const override { return "amg-pcg"; }
 
  private:
-  bool kept_usable(const SparseMatrixRM& A, const std::vector<int>& ids, int ids_end) {
+  bool kept_usable(const LinearOperator& A, const std::vector<int>& ids, int ids_end) {
     if (!last_ || kept_rows_ == 0 || static_cast<std::size_t>(ids_end) != kept_unknown_of_id_.size() ||
         ids.size() != static_cast<std::size_t>(A.rows()))
       return false;
@@ -221,7 +224,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
   // z = M r: one V-cycle of the kept hierarchy on the unknowns it knows, the diagonal on the others.
-  void apply_kept(const SparseMatrixRM& A, const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+  void apply_kept(const LinearOperator& A, const Eigen::VectorXd& r, Eigen::VectorXd& z) {
     const std::size_t n = static_cast<std::size_t>(r.size());
     kept_r_.assign(static_cast<std::size_t>(kept_rows_), 0.0);
     for (std::size_t u = 0; u < n; ++u)
@@ -234,11 +237,11 @@ class HypreAmgSolver final : public PressureLinearSolver {
     for (std::size_t u = 0; u < n; ++u) {
       const int k = kept_of_unknown_[u];
       z[static_cast<Eigen::Index>(u)] = k >= 0 ? kept_z_[static_cast<std::size_t>(k)]
-                                               : r[static_cast<Eigen::Index>(u)] / A.coeff(static_cast<Eigen::Index>(u), static_cast<Eigen::Index>(u));
+                                               : r[static_cast<Eigen::Index>(u)] / A.diagonal(static_cast<Eigen::Index>(u));
     }
   }
 
-  LinearSolveReport pcg_on_kept_hierarchy(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  LinearSolveReport pcg_on_kept_hierarchy(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     const OneHypreThread one_thread;
     LinearSolveReport report;
     report.method = name();
@@ -250,13 +253,15 @@ class HypreAmgSolver final : public PressureLinearSolver {
       report.converged = true;
       return report;
     }
-    Eigen::VectorXd r = b - A * x, z(n), p(n), q(n);
+    Eigen::VectorXd r(n), z(n), p(n), q(n);
+    A.apply(x, q);
+    r = b - q;
     apply_kept(A, r, z);
     p = z;
     double rz = r.dot(z);
     for (report.iterations = 0; report.iterations < kKeptMaxIterations; ++report.iterations) {
       if (r.norm() <= tolerance_ * b_norm) break;
-      q = A * p;
+      A.apply(p, q);
       const double alpha = rz / p.dot(q);
       x += alpha * p;
       r -= alpha * q;
@@ -266,17 +271,38 @@ class HypreAmgSolver final : public PressureLinearSolver {
       rz = rz_next;
     }
     HYPRE_ClearAllErrors();
-    report.relative_residual = (b - A * x).norm() / b_norm;
+    report.relative_residual = relative_residual(A, b, x);
     report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
     return report;
   }
 
+  static double relative_residual(const LinearOperator& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x) {
+    Eigen::VectorXd ax(b.size());
+    A.apply(x, ax);
+    return (b - ax).norm() / b.norm();
+  }
+
   LinearSolveReport solve_to(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out,
                              double tolerance) {
-    const OneHypreThread one_thread;
-    kept_rows_ = 0;  // solve_continued keeps this one's hierarchy only if it set it up
     if (A_in.rows() != A_in.cols() || b_in.size() != A_in.rows())
       throw std::invalid_argument("linear solve: A must be square and b the size of A");
+    // hypre reads the rows back to back: a matrix with free space gets a copy (kept for solve_again).
+    compressed_ = SparseMatrixRM();
+    if (!A_in.isCompressed()) {
+      compressed_ = A_in;
+      compressed_.makeCompressed();
+    }
+    const LinearSolveReport report = solve_to(CsrOperator(A_in.isCompressed() ? A_in : compressed_), b_in, x_out, tolerance);
+    matrix_ = &A_in;
+    return report;
+  }
+
+  LinearSolveReport solve_to(const LinearOperator& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out,
+                             double tolerance) {
+    const OneHypreThread one_thread;
+    matrix_ = nullptr;  // solve_again: only after a solve of a matrix
+    kept_rows_ = 0;  // solve_continued keeps this one's hierarchy only if it set it up
+    if (b_in.size() != A_in.rows()) throw std::invalid_argument("linear solve: b must be the size of A");
     LinearSolveReport report;
     report.method = name();
     const int n = static_cast<int>(A_in.rows());
@@ -288,7 +314,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
       return report;
     }
     set_up(A_in, b_in, x_out, tolerance);
-    return finish_solve(b_in, x_out, tolerance, report);
+    return finish_solve(A_in, b_in, x_out, tolerance, report);
   }
 
  public:
@@ -318,7 +344,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
                                                inner.data(), values.data());
     const OneHypreThread one_thread;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(rows);
-    set_up(loaded_, zero, zero, tolerance_);
+    set_up(CsrOperator(loaded_), zero, zero, tolerance_);
     kept_rows_ = rows;
   }
 
@@ -369,31 +395,40 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
   // hypre's objects for A, its hierarchy and PCG, with b and x as the right-hand side and first guess.
-  void set_up(const SparseMatrixRM& A_in, const Eigen::VectorXd& b_in, const Eigen::VectorXd& x_out, double tolerance) {
-    const int n = static_cast<int>(A_in.rows());
-    // hypre reads the rows back to back: a matrix with free space gets a copy (kept for solve_again).
-    compressed_ = SparseMatrixRM();
-    if (!A_in.isCompressed()) {
-      compressed_ = A_in;
-      compressed_.makeCompressed();
-    }
-    const SparseMatrixRM& A = A_in.isCompressed() ? A_in : compressed_;
-
-    std::vector<int> indices(n), row_sizes(n);
+  // A's rows are read in blocks, twice (their lengths, then the rows): hypre's copy is then the only
+  // whole matrix that the set-up takes.
+  void set_up(const LinearOperator& A, const Eigen::VectorXd& b_in, const Eigen::VectorXd& x_out, double tolerance) {
+    const int n = static_cast<int>(A.rows());
+    constexpr int kBlock = 32768;
+    std::vector<int> indices(n), row_sizes, columns;
+    std::vector<double> values;
     std::iota(indices.begin(), indices.end(), 0);
-    for (int i = 0; i < n; ++i) row_sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
-    std::vector<int> diagonal_sizes = row_sizes, off_diagonal_sizes(n, 0);  // one rank: all diagonal block
+    for (int first = 0; first < n; first += kBlock) {
+      A.append_rows(first, std::min(n, first + kBlock), row_sizes, columns, values);
+      columns.clear();
+      values.clear();
+    }
+    std::vector<int> off_diagonal_sizes(n, 0);  // one rank: all diagonal block
 
     last_ = std::make_unique<HypreObjects>();
     HypreObjects& h = *last_;
-    matrix_ = &A_in;
     indices_ = indices;
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &h.A);
     HYPRE_IJMatrixSetObjectType(h.A, HYPRE_PARCSR);
-    HYPRE_IJMatrixSetDiagOffdSizes(h.A, diagonal_sizes.data(), off_diagonal_sizes.data());
+    HYPRE_IJMatrixSetDiagOffdSizes(h.A, row_sizes.data(), off_diagonal_sizes.data());
     HYPRE_IJMatrixInitialize(h.A);
-    HYPRE_IJMatrixSetValues(h.A, n, row_sizes.data(), indices.data(), A.innerIndexPtr(), A.valuePtr());
+    std::vector<int> block_sizes;
+    for (int first = 0; first < n; first += kBlock) {
+      const int end = std::min(n, first + kBlock);
+      block_sizes.clear();
+      columns.clear();
+      values.clear();
+      A.append_rows(first, end, block_sizes, columns, values);
+      HYPRE_IJMatrixSetValues(h.A, end - first, block_sizes.data(), indices.data() + first, columns.data(), values.data());
+    }
     HYPRE_IJMatrixAssemble(h.A);
+    for (auto* v : {&row_sizes, &block_sizes, &columns, &off_diagonal_sizes}) std::vector<int>().swap(*v);
+    std::vector<double>().swap(values);  // freed before the hierarchy is built
     h.b = make_vector(n, indices.data(), b_in.data());
     h.x = make_vector(n, indices.data(), x_out.data());  // the warm start
     HYPRE_IJMatrixGetObject(h.A, reinterpret_cast<void**>(&A_par_));
@@ -413,17 +448,16 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
  private:
-  LinearSolveReport finish_solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
-                                 LinearSolveReport& report) {
+  LinearSolveReport finish_solve(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                 double tolerance, LinearSolveReport& report) {
     HYPRE_ParCSRPCGSolve(last_->pcg, A_par_, b_par_, x_par_);
     HYPRE_ClearAllErrors();  // not converging sets hypre's error flag; the report says so instead
     HYPRE_Int iterations = 0;
     HYPRE_PCGGetNumIterations(last_->pcg, &iterations);
     const int n = static_cast<int>(b.size());
     HYPRE_IJVectorGetValues(last_->x, n, indices_.data(), x.data());
-    const SparseMatrixRM& A = matrix_->isCompressed() ? *matrix_ : compressed_;
     report.iterations = iterations;
-    report.relative_residual = (b - A * x).norm() / b.norm();
+    report.relative_residual = relative_residual(A, b, x);
     report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance;
     return report;
   }

@@ -147,9 +147,9 @@ class AutomaticSolver final : public PressureLinearSolver {
     if (last_ == nullptr) throw std::invalid_argument("linear solve_again: no matrix was solved before");
     return last_->solve_again(b, x, tolerance);
   }
-  LinearSolveReport solve_continued(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+  LinearSolveReport solve_continued(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                     const std::vector<int>& ids, int ids_end) override {
-    return pick(A).solve_continued(A, b, x, ids, ids_end);
+    return pick(A.rows()).solve_continued(A, b, x, ids, ids_end);
   }
   std::string name() const override { return small_->name() + " / " + large_->name(); }
   void serialise(StateArchive& a) override {
@@ -158,8 +158,9 @@ class AutomaticSolver final : public PressureLinearSolver {
   }
 
  private:
-  PressureLinearSolver& pick(const SparseMatrixRM& A) {
-    last_ = static_cast<std::size_t>(A.rows()) > automatic_amg_threshold ? large_.get() : small_.get();
+  PressureLinearSolver& pick(const SparseMatrixRM& A) { return pick(A.rows()); }
+  PressureLinearSolver& pick(Eigen::Index rows) {
+    last_ = static_cast<std::size_t>(rows) > automatic_amg_threshold ? large_.get() : small_.get();
     return *last_;
   }
   std::unique_ptr<PressureLinearSolver> small_, large_;

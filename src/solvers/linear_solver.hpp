@@ -10,11 +10,10 @@
 #include <vector>
 
 #include "case/case.hpp"
+#include "common/linear_operator.hpp"
 #include "common/state_stream.hpp"
 
 namespace lcmsph {
-
-using SparseMatrixRM = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 struct LinearSolveReport {
   int iterations = 0;
@@ -45,13 +44,14 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
   // solve(A, b, x) for a system that continues an earlier one: ids[u] names unknown u (the same id for
   // the same unknown from call to call, below ids_end), as where the operator stays and only its domain
   // grows (the fixed-particle Darcy solver). A solver that can keeps the preconditioner of an earlier
-  // system while it still works, for the unknowns it knew, and a diagonal one for the new; the default
-  // solves from scratch.
-  virtual LinearSolveReport solve_continued(const SparseMatrixRM& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+  // system while it still works, for the unknowns it knew, and a diagonal one for the new, and uses A
+  // only through its action and rows (an operator need not hold the matrix); the default solves
+  // A.matrix() from scratch.
+  virtual LinearSolveReport solve_continued(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                             const std::vector<int>& ids, int ids_end) {
     (void)ids;
     (void)ids_end;
-    return solve(A, b, x);
+    return solve(A.matrix(), b, x);
   }
   virtual std::string name() const = 0;
   // Checkpoints: what a later solve depends on (solve_continued's kept preconditioner); nothing for a

@@ -227,7 +227,7 @@ TEST(LinearSolver, ContinuedSolvesOfAGrowingDomainConvergeToTolerance) {
       Eigen::VectorXd guess = Eigen::VectorXd::Zero(rows * cols);
       guess.head(x.size()) = x;  // the last solution on the rows it had
       x = guess;
-      const LinearSolveReport r = solver->solve_continued(p.A, p.b, x, ids, 170 * cols);
+      const LinearSolveReport r = solver->solve_continued(CsrOperator(p.A), p.b, x, ids, 170 * cols);
       ASSERT_TRUE(r.converged) << solver->name() << " at " << rows << " rows: " << r.relative_residual;
       EXPECT_LE((p.b - p.A * x).norm() / p.b.norm(), tolerance * (1 + 1e-9)) << solver->name();
       iterations.push_back(r.iterations);
@@ -249,7 +249,7 @@ TEST(LinearSolver, FallbackStateLeavesTheKeptHierarchyOutAndStillSolves) {
   std::vector<int> ids(static_cast<std::size_t>(p.A.rows()));
   for (std::size_t u = 0; u < ids.size(); ++u) ids[u] = static_cast<int>(u);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(p.A.rows());
-  ASSERT_TRUE(solver->solve_continued(p.A, p.b, x, ids, static_cast<int>(ids.size())).converged);
+  ASSERT_TRUE(solver->solve_continued(CsrOperator(p.A), p.b, x, ids, static_cast<int>(ids.size())).converged);
   StateArchive checkpoint, fallback(StateArchive::Use::fallback);
   solver->serialise(checkpoint);
   solver->serialise(fallback);
@@ -262,7 +262,7 @@ TEST(LinearSolver, FallbackStateLeavesTheKeptHierarchyOutAndStillSolves) {
     loaded->serialise(in);
     EXPECT_TRUE(in.at_end());
     Eigen::VectorXd y = Eigen::VectorXd::Zero(p.A.rows());
-    const LinearSolveReport r = loaded->solve_continued(p.A, p.b, y, ids, static_cast<int>(ids.size()));
+    const LinearSolveReport r = loaded->solve_continued(CsrOperator(p.A), p.b, y, ids, static_cast<int>(ids.size()));
     EXPECT_TRUE(r.converged);
     EXPECT_LT(max_error(y, p.u), 1e-5 * p.u.lpNorm<Eigen::Infinity>());
   }
