@@ -292,15 +292,13 @@ class HypreAmgSolver final : public PressureLinearSolver {
       compressed_ = A_in;
       compressed_.makeCompressed();
     }
-    const LinearSolveReport report = solve_to(CsrOperator(A_in.isCompressed() ? A_in : compressed_), b_in, x_out, tolerance);
-    matrix_ = &A_in;
-    return report;
+    return solve_to(CsrOperator(A_in.isCompressed() ? A_in : compressed_), b_in, x_out, tolerance, &A_in);
   }
 
+  // `matrix`: A's matrix, for solve_again (none where A is an operator without one).
   LinearSolveReport solve_to(const LinearOperator& A_in, const Eigen::VectorXd& b_in, Eigen::VectorXd& x_out,
-                             double tolerance) {
+                             double tolerance, const SparseMatrixRM* matrix = nullptr) {
     const OneHypreThread one_thread;
-    matrix_ = nullptr;  // solve_again: only after a solve of a matrix
     kept_rows_ = 0;  // solve_continued keeps this one's hierarchy only if it set it up
     if (b_in.size() != A_in.rows()) throw std::invalid_argument("linear solve: b must be the size of A");
     LinearSolveReport report;
@@ -314,6 +312,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
       return report;
     }
     set_up(A_in, b_in, x_out, tolerance);
+    matrix_ = matrix;
     return finish_solve(A_in, b_in, x_out, tolerance, report);
   }
 
