@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "solvers/darcy_cv_solver.hpp"
+#include "solvers/darcy_solution.hpp"
 
 namespace lcmsph {
 
 namespace {
 
-constexpr double kTrappedAirStep = 0.01;  // of a trapped body's depth (area / front length), per step
 constexpr int kSpillPasses = 8;
 
 }  // namespace
@@ -18,16 +18,11 @@ constexpr int kSpillPasses = 8;
 // dt = C h / |v|front, the front's speed being a node's fill rate times dx: the fastest node of the
 // front fills at most C h / dx of itself per step.
 double DarcyCvSolver::time_step(double fastest_fill_rate) const {
-  const double dx = derived_.model.spacing;
-  double speed = fastest_fill_rate * dx;
-  if (scheduled_gates_) speed = std::max(speed, 0.5 * derived_.max_gate_velocity);
-  double dt = speed > 0.0 ? courant_ * kernel_.h() / speed : (max_time_step_ ? *max_time_step_ : 1e-3);
-  if (speed > 0.0 && trapped_air_.live_bodies() > 0)
-    dt = std::min(dt, kTrappedAirStep * trapped_air_.smallest_depth() / speed);
-  if (max_time_step_) dt = std::min(dt, *max_time_step_);
-  const double left = end_time_ - time_;
-  if (left > 0.0 && dt > left) dt = left;
-  return dt;
+  const DarcyStepLimits limits{courant_ * kernel_.h(), scheduled_gates_ ? 0.5 * derived_.max_gate_velocity : 0.0,
+                               max_time_step_, time_, end_time_};
+  // The front is the fastest node (the gate schedule's speed too, where it is faster).
+  const double speed = std::max(fastest_fill_rate * derived_.model.spacing, limits.scheduled_gate_speed);
+  return darcy_step_length(speed, speed, trapped_air_, limits);
 }
 
 // The flux out of the pressure domain: into the nodes of the front (not yet full, with a filled node

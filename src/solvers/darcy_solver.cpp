@@ -8,6 +8,7 @@
 
 #include "boundary/darcy_ghosts.hpp"
 #include "solvers/darcy_preform_setup.hpp"
+#include "solvers/darcy_solution.hpp"
 #include "geometry/seeding.hpp"
 #include "physics/capillary_csf.hpp"
 #include "physics/darcy_velocity.hpp"
@@ -19,7 +20,6 @@ namespace {
 
 constexpr int kLeakCheckEvery = 20;    // steps between searches for resin that went through a wall
 constexpr int kFirstSolveIterations = 4;  // the ghosts' gradients start from rest: iterate them in
-constexpr double kTrappedAirStep = 0.01;  // of a trapped body's depth (area / front length), per step
 
 }  // namespace
 
@@ -151,22 +151,10 @@ double DarcySolver::speed_away_from_gate_ends() const {
 // it halves the steps (at 1 mm the gate pressure stays within 0.7 % of the finite-volume oracle); C = 0.5
 // everywhere instead let the 1D front run 2-3 % ahead.
 double DarcySolver::next_time_step(double interior_speed, double max_front_speed) const {
-  double speed = std::max(max_front_speed, 0.5 * std::max(interior_speed, gates_.max_velocity()));
-  // Gates that open, close or ramp later: the step must not outrun the schedule (a gate ramping up
-  // from rest would otherwise be stepped over in one step to the end time).
-  if (scheduled_gates_) speed = std::max(speed, 0.5 * derived_.max_gate_velocity);
-  double dt = speed > 0.0 ? courant_ * kernel_.h() / speed : (max_time_step_ ? *max_time_step_ : 1e-3);
-  // Trapped air: its front moves at most a small fraction of each body's depth per step. At rest the
-  // front's speed is the particles' noise, and the Courant step, C h / |v|, would move it C h every step
-  // whatever the balance: a 1D strip's last centimetre of air (a 0.9 bar gate into a 0.1 bar vacuum)
-  // then swung by 4 % of its volume from step to step.
-  if (max_front_speed > 0.0 && trapped_air_.live_bodies() > 0)
-    dt = std::min(dt, kTrappedAirStep * trapped_air_.smallest_depth() / max_front_speed);
-  if (max_time_step_) dt = std::min(dt, *max_time_step_);
-  // Land on the end time instead of stepping past it.
-  const double left = end_time_ - time_;
-  if (left > 0.0 && dt > left) dt = left;
-  return dt;
+  const double speed = std::max(max_front_speed, 0.5 * std::max(interior_speed, gates_.max_velocity()));
+  const DarcyStepLimits limits{courant_ * kernel_.h(), scheduled_gates_ ? 0.5 * derived_.max_gate_velocity : 0.0,
+                               max_time_step_, time_, end_time_};
+  return darcy_step_length(speed, max_front_speed, trapped_air_, limits);
 }
 
 void DarcySolver::step() {
