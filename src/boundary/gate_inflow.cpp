@@ -57,7 +57,7 @@ void GateInflow::update_buffer(Particles& P, const NeighbourLists& lists, const 
                                const ModelParameters& model, FlowFields& F) const {
   const std::size_t n = P.size();
   const double D = model.darcy_coefficient();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::inlet) continue;
     const ExtrapolatedState s = extrapolate_from_fluid(P, lists, K, i, model.gravity, D, false, nullptr,

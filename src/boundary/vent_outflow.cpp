@@ -115,7 +115,7 @@ void update_vent_buffer(Particles& P, const NeighbourLists& lists, const PairKer
                         const std::vector<Opening>& vents, FlowFields& F) {
   const std::size_t n = P.size();
   const double D = model.darcy_coefficient();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::outlet) continue;
     const ExtrapolatedState s = extrapolate_from_fluid(P, lists, K, i, model.gravity, D, false, nullptr,

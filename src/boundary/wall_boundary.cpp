@@ -9,7 +9,8 @@ void update_wall_particles(Particles& P, const NeighbourLists& lists, const Pair
                            const ModelParameters& model, double volume, const std::vector<Vec2>& normals,
                            FlowFields& F) {
   const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+// dynamic: the walls are stored first, and a static schedule would give them all to one thread
+#pragma omp for schedule(dynamic, 32)
   for (std::size_t w = 0; w < n; ++w) {
     if (P.kind[w] != ParticleKind::wall) continue;
     const double s = F.porous() ? F.porosity_scale[w] : 1.0;

@@ -32,7 +32,7 @@ Vec2 colour_gradient(Vec2 x, const AirLattice& air, const Kernel& kernel) {
 void compute_colour_gradients(const Particles& P, const AirLattice& air, const Kernel& kernel, double correction,
                               FlowFields& F) {
   const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const Vec2 normal = colour_gradient({P.x[i], P.y[i]}, air, kernel);
@@ -45,7 +45,7 @@ void add_capillary_force(const Particles& P, double pc, FlowFields& F) {
   constexpr double share = 2.0;  // the resin side carries the whole surface delta (see the header)
   if (pc == 0.0) return;
   const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double scale = share * pc / P.rho[i];
@@ -59,7 +59,7 @@ void add_zone_capillary_force(const Particles& P, const std::vector<std::uint16_
   constexpr double share = 2.0;  // as add_capillary_force
   if (jump.empty()) return;
   const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double pc = jump[region[i]];

@@ -18,7 +18,7 @@ void renormalised_density_gradient(const Particles& P, const NeighbourLists& lis
                                    double correction, FlowFields& F) {
   const std::size_t n = P.size();
   const double lattice_moment = 1.0 / correction;
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     F.density_gradient_x[i] = F.density_gradient_y[i] = F.full_support[i] = 0.0;
     if (P.kind[i] != ParticleKind::resin) continue;
@@ -45,7 +45,7 @@ void renormalised_density_gradient(const Particles& P, const NeighbourLists& lis
 void add_density_diffusion(const Particles& P, const NeighbourLists& lists, const PairKernels& K, double coefficient,
                            FlowFields& F) {
   const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin || F.full_support[i] == 0.0) continue;
     const double rho_i = intrinsic_density(P, F, i);

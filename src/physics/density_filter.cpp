@@ -72,7 +72,7 @@ void filter_density(Particles& P, const NeighbourLists& lists, const PairKernels
   const std::size_t n = P.size();
   std::vector<double>& filtered = F.drho;  // scratch: the rates are recomputed before they are read
   std::vector<std::uint8_t> full(n, 0);
-#pragma omp parallel for schedule(static, 256)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const Moments m = support_moments(P, lists, K, self_weight, F, i);
@@ -83,7 +83,7 @@ void filter_density(Particles& P, const NeighbourLists& lists, const PairKernels
     if (filter == DensityFilter::mls) first_order_value(m, value);
     filtered[i] = F.porous() ? value * F.porosity_scale[i] : value;
   }
-#pragma omp parallel for schedule(static, 256)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     bool spare = !full[i];

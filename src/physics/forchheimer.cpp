@@ -7,7 +7,7 @@ namespace lcmsph {
 void add_forchheimer_drag(const Particles& P, const ModelParameters& model, FlowFields& F) {
   if (F.porous()) {
     const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (P.kind[i] != ParticleKind::resin || F.forchheimer[i] == 0.0) continue;
       const double speed = std::hypot(P.vx[i], P.vy[i]);
@@ -20,7 +20,7 @@ void add_forchheimer_drag(const Particles& P, const ModelParameters& model, Flow
   const double eps = model.porosity;
   const double coefficient = eps * eps * eps * model.forchheimer / std::sqrt(model.permeability);
   const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const double speed = std::hypot(P.vx[i], P.vy[i]);

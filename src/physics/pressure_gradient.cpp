@@ -10,41 +10,28 @@ namespace lcmsph {
 
 namespace {
 
-// sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij, the pressures of wall pairs clipped at zero.
-Vec2 symmetric_sum(const Particles& P, const NeighbourLists& lists, const PairKernels& K, const FlowFields& F, std::size_t i) {
-  const double pi_term = F.p_over_rho2[i];
-  const double pi_term_wall = std::max(pi_term, 0.0);
-  double sx = 0.0, sy = 0.0;
-  for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
-    const std::uint32_t j = lists.indices[k];
-    // A wall only pushes: in tension (p < 0) the symmetric term would pull resin into it.
-    const bool wall = P.kind[j] == ParticleKind::wall;
-    const double c = P.m[j] * (wall ? pi_term_wall + std::max(F.p_over_rho2[j], 0.0) : pi_term + F.p_over_rho2[j]);
-    sx += c * K.grad_x[k];
-    sy += c * K.grad_y[k];
-  }
-  return {sx, sy};
+// sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij of one particle, the pressures of wall pairs clipped
+// at zero (the consistent form's fallback at the front).
+Vec2 symmetric_sum(const Particles& P, const NeighbourLists& lists, const PairKernels& K, FlowFields& F, std::size_t i) {
+  SymmetricPressureTerm term{P, F};  // its end() is not called: it writes nothing
+  term.begin(i);
+  for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k)
+    term.add({lists.indices[k], K.w[k], K.grad_x[k], K.grad_y[k]});
+  return {term.sx, term.sy};
 }
 
 }  // namespace
 
 void add_symmetric_pressure_gradient(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
                                      double correction, FlowFields& F) {
-  const std::size_t n = P.size();
-#pragma omp for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != ParticleKind::resin) continue;
-    const Vec2 s = symmetric_sum(P, lists, K, F, i);
-    F.ax[i] -= correction * s.x;
-    F.ay[i] -= correction * s.y;
-  }
+  sum_pairs(indices_of(P, ParticleKind::resin), lists, K, SymmetricPressureTerm{P, F, correction});
 }
 
 void correct_pressure_gradient_by_moments(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
                                           double correction, FlowFields& F) {
   const std::size_t n = P.size();
   const double lattice_moment = 1.0 / correction;
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const GradientMoment M = support_moment(P, lists, K, i, [&P](std::uint32_t j) { return P.m[j] / P.rho[j]; },
@@ -64,7 +51,7 @@ void add_consistent_pressure_gradient(const Particles& P, const NeighbourLists& 
                                       double correction, double ordering_pressure, FlowFields& F) {
   const std::size_t n = P.size();
   const double lattice_moment = 1.0 / correction;
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     double dx_sum = 0.0, dy_sum = 0.0, ox = 0.0, oy = 0.0;

@@ -1,6 +1,9 @@
 #pragma once
 #include "physics/flow_fields.hpp"
+#include <algorithm>
+
 #include "sph/pair_kernels.hpp"
+#include "sph/pair_sum.hpp"
 
 namespace lcmsph {
 // First term of eq. (10) divided by eps (docs/model.md), -(1/rho_i) grad p, in the paper's symmetric form
@@ -17,6 +20,32 @@ namespace lcmsph {
 //   square mold leaked two particles at a corner at 0.29 s with the quartic).
 void add_symmetric_pressure_gradient(const Particles& particles, const NeighbourLists& lists,
                                      const PairKernels& kernels, double correction, FlowFields& fields);
+
+// The same as a term of sum_pairs (sph/pair_sum.hpp): it subtracts correction * sum from fields.ax, ay.
+// Needs fields.p_over_rho2.
+struct SymmetricPressureTerm {
+  const Particles& P;
+  FlowFields& F;
+  double correction = 1.0;
+  double own = 0.0, own_wall = 0.0, sx = 0.0, sy = 0.0;
+
+  void begin(std::size_t i) {
+    own = F.p_over_rho2[i];
+    own_wall = std::max(own, 0.0);
+    sx = sy = 0.0;
+  }
+  void add(const NeighbourPair& p) {
+    // A wall only pushes: in tension (p < 0) the symmetric term would pull resin into it.
+    const bool wall = P.kind[p.j] == ParticleKind::wall;
+    const double c = P.m[p.j] * (wall ? own_wall + std::max(F.p_over_rho2[p.j], 0.0) : own + F.p_over_rho2[p.j]);
+    sx += c * p.grad_x;
+    sy += c * p.grad_y;
+  }
+  void end(std::size_t i) {
+    F.ax[i] -= correction * sx;
+    F.ay[i] -= correction * sy;
+  }
+};
 
 // Zoned preforms: the resin spreads to eps1/eps2 of its area in a zone of lower porosity, and its
 // spacing there is no longer the lattice's whose gradient moment `correction` is (in a 1D strip the rows

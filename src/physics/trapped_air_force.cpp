@@ -9,7 +9,7 @@ void add_trapped_air_force(const Particles& P, const AirLattice& air, const Trap
   const std::size_t n = P.size();
   const double support = kernel.support();
   const std::vector<double>& pressure = trapped.node_pressure();
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::resin) continue;
     const Vec2 x{P.x[i], P.y[i]};

@@ -112,12 +112,15 @@ void WcsphSolver::evaluate_rates() {
   FlowFields& F = fields_;
   const ModelParameters& model = derived_.model;
   const std::size_t n = P.size();
+  // Symmetric unless the consistent form is on; it joins the first pass over the pairs.
+  const bool symmetric_pressure = !(consistent_gradient_ && trapped_air_.live_bodies() == 0);
   // One parallel region for the whole evaluation: each pass below is an orphaned `omp for`
   // (with its barrier), so the threads are started once, not once per pass.
 #pragma omp parallel
   {
-  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
-#pragma omp for schedule(static, 256)
+#pragma omp single nowait
+  indices_of(P, ParticleKind::resin, resin_);
+#pragma omp for schedule(static) nowait  // the kernels' first barrier ends it: they read no pressure
   for (std::size_t i = 0; i < n; ++i) {
     F.ax[i] = F.ay[i] = F.drho[i] = 0.0;
     if (P.kind[i] != ParticleKind::resin) continue;
@@ -126,37 +129,42 @@ void WcsphSolver::evaluate_rates() {
     F.visc_vx[i] = P.vx[i];
     F.visc_vy[i] = P.vy[i];
   }
+  compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
   inflow_->update_buffer(P, lists_, pair_kernels_, model, F);  // from resin only
   update_vent_buffer(P, lists_, pair_kernels_, model, mold_.vents(), F);
   update_wall_particles(P, lists_, pair_kernels_, model, particle_volume_, wall_normals_, F);  // from resin and buffer
-#pragma omp for schedule(static, 256)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     F.volume[i] = P.m[i] / P.rho[i];
     F.inv_rho2[i] = 1.0 / (P.rho[i] * P.rho[i]);
     F.p_over_rho2[i] = P.p[i] * F.inv_rho2[i];
+    if (P.kind[i] != ParticleKind::resin) set_viscous_factors(P, F, i);  // the resin's: the strain rate's
   }
 
-  continuity(P, lists_, pair_kernels_, F);
+  // The sums that read only the state, in one pass (sph/pair_sum.hpp); the strain rate also when the
+  // viscous term is off (it is then not read).
+  const PairKernels& K = pair_kernels_;
+  if (symmetric_pressure)
+    sum_pairs(resin_, lists_, K, ContinuityTerm{P, F},
+              SymmetricPressureTerm{P, F, porosity_varies_ ? 1.0 : model.gradient_correction}, StrainRateTerm{P, F});
+  else
+    sum_pairs(resin_, lists_, K, ContinuityTerm{P, F}, StrainRateTerm{P, F});
   if (density_diffusion_ > 0.0) {
-    renormalised_density_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
-    add_density_diffusion(P, lists_, pair_kernels_, density_diffusion_, F);
+    renormalised_density_gradient(P, lists_, K, model.gradient_correction, F);
+    add_density_diffusion(P, lists_, K, density_diffusion_, F);
   }
-  if (consistent_gradient_ && trapped_air_.live_bodies() == 0) {
-    add_consistent_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, ordering_pressure_, F);
-  } else if (porosity_varies_) {
-    add_symmetric_pressure_gradient(P, lists_, pair_kernels_, 1.0, F);
-    correct_pressure_gradient_by_moments(P, lists_, pair_kernels_, model.gradient_correction, F);
-  } else {
-    add_symmetric_pressure_gradient(P, lists_, pair_kernels_, model.gradient_correction, F);
-  }
+  if (!symmetric_pressure)
+    add_consistent_pressure_gradient(P, lists_, K, model.gradient_correction, ordering_pressure_, F);
+  else if (porosity_varies_)
+    correct_pressure_gradient_by_moments(P, lists_, K, model.gradient_correction, F);
   if (model.capillary_jump() != 0.0 || !zone_capillary_jump_.empty())
     compute_colour_gradients(P, air_, kernel_, model.gradient_correction, F);
-  if (model.viscous == ViscosityForm::strain_rate) {
-    strain_rate(P, lists_, pair_kernels_, F);
-    prepare_viscous_factors(P, F);
-    add_viscous_force(P, lists_, pair_kernels_, model.viscosity, F);
-  }
-  add_darcy_drag(P, lists_, pair_kernels_, model, kernel_.value(0.0), F);
+  // The viscous force needs its neighbours' strain rates: a second pass, which the drag joins.
+  const DarcyDragTerm darcy_drag(P, model, kernel_.value(0.0), F);
+  if (model.viscous == ViscosityForm::strain_rate)
+    sum_pairs(resin_, lists_, K, ViscousForceTerm{P, F, model.viscosity}, darcy_drag);
+  else
+    sum_pairs(resin_, lists_, K, darcy_drag);
   add_forchheimer_drag(P, model, F);
   if (F.porous()) {
     add_capillary_force(P, model.capillary_jump(), F);
@@ -296,7 +304,7 @@ void WcsphSolver::refresh_preform() {
   F.forchheimer.resize(n);
   const double bulk = preform_.bulk_porosity();
   const bool smooth = !preform_.uniform();
-#pragma omp parallel for schedule(static, 256)
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     // Resin reads the smoothed preform; walls and buffers their region's (their m = rho* V either way).
     const bool smoothed = smooth && P.kind[i] == ParticleKind::resin;

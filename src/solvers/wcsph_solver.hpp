@@ -78,6 +78,7 @@ class WcsphSolver final : public SolverCore {
   std::vector<Vec2> wall_normals_;
   NeighbourLists lists_;
   PairKernels pair_kernels_;
+  std::vector<std::uint32_t> resin_;  // the resin particles, found at the start of each evaluation
   FlowFields fields_;
   std::vector<double> x0_, y0_, vx0_, vy0_, rho0_;  // state at the start of the step
   double skin_ = 0.0;

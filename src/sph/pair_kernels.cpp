@@ -1,6 +1,8 @@
 #include "sph/pair_kernels.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace lcmsph {
 
@@ -20,8 +22,18 @@ void fill_pair_kernels(const Particles& particles, const NeighbourLists& lists, 
   double* __restrict w_out = out.w.data();
   double* __restrict gx_out = out.grad_x.data();
   double* __restrict gy_out = out.grad_y.data();
-#pragma omp for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) {
+  // Each thread takes one contiguous block of particles holding an equal share of the pairs: a block's
+  // neighbours are then mostly its own, and the walls (stored first, with short lists: no wall-wall
+  // pairs) do not leave one thread with less to do.
+  const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+  const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+  const auto block_start = [&](std::size_t t) {
+    const std::uint32_t pair = static_cast<std::uint32_t>(lists.pairs() * t / threads);
+    return static_cast<std::size_t>(std::lower_bound(lists.offsets.begin(), lists.offsets.begin() + n, pair) -
+                                    lists.offsets.begin());
+  };
+  const std::size_t first = thread == 0 ? 0 : block_start(thread), last = thread + 1 == threads ? n : block_start(thread + 1);
+  for (std::size_t i = first; i < last; ++i) {
     const double xi = x[i], yi = y[i];
     const std::uint32_t begin = lists.offsets[i], end = lists.offsets[i + 1];
     for (std::size_t k = begin; k < end; ++k) {  // the gather, on its own (it does not vectorise here)
@@ -42,6 +54,7 @@ void fill_pair_kernels(const Particles& particles, const NeighbourLists& lists, 
       gy_out[k] = f * dy;
     }
   }
+#pragma omp barrier
 }
 
 }  // namespace

@@ -15,8 +15,9 @@ struct PairKernels {
   std::vector<double> grad_y;
 };
 
-// Like every per-evaluation pass of the solver, its loop is an orphaned `omp for`: called inside a
-// parallel region it shares the work among the threads, called outside one it runs serially.
+// Like every per-evaluation pass of the solver, its loop is orphaned: called inside a parallel region
+// it shares the work among the threads (one block of particles each, of equal pair counts) and ends
+// with a barrier, called outside one it runs serially.
 void compute_pair_kernels(const Particles& particles, const NeighbourLists& lists, const Kernel& kernel,
                           PairKernels& out);
 

@@ -92,4 +92,16 @@ struct Particles {
   }
 };
 
+// The particles of one kind, in storage order (the particles a pass of sum_pairs runs over).
+inline void indices_of(const Particles& particles, ParticleKind kind, std::vector<std::uint32_t>& out) {
+  out.clear();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.kind[i] == kind) out.push_back(static_cast<std::uint32_t>(i));
+}
+inline std::vector<std::uint32_t> indices_of(const Particles& particles, ParticleKind kind) {
+  std::vector<std::uint32_t> out;
+  indices_of(particles, kind, out);
+  return out;
+}
+
 }  // namespace lcmsph
