@@ -8,20 +8,6 @@
 
 namespace lcmsph {
 
-namespace {
-
-// sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij of one particle, the pressures of wall pairs clipped
-// at zero (the consistent form's fallback at the front).
-Vec2 symmetric_sum(const Particles& P, const NeighbourLists& lists, const PairKernels& K, FlowFields& F, std::size_t i) {
-  SymmetricPressureTerm term{P, F};  // its end() is not called: it writes nothing
-  term.begin(i);
-  for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k)
-    term.add({lists.indices[k], K.w[k], K.grad_x[k], K.grad_y[k]});
-  return {term.sx, term.sy};
-}
-
-}  // namespace
-
 void add_symmetric_pressure_gradient(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
                                      double correction, FlowFields& F) {
   sum_pairs(indices_of(P, ParticleKind::resin), lists, K, SymmetricPressureTerm{P, F, correction});
@@ -68,9 +54,8 @@ void add_consistent_pressure_gradient(const Particles& P, const NeighbourLists& 
       F.ax[i] -= (g.x + 2.0 * ordering_pressure * ox) / P.rho[i];
       F.ay[i] -= (g.y + 2.0 * ordering_pressure * oy) / P.rho[i];
     } else {
-      const Vec2 s = symmetric_sum(P, lists, K, F, i);
-      F.ax[i] -= correction * s.x;
-      F.ay[i] -= correction * s.y;
+      SymmetricPressureTerm front{P, F, correction};  // the symmetric form, for this particle
+      sum_pairs_of(i, lists, K, front);
     }
   }
 }

@@ -28,27 +28,29 @@ struct NeighbourPair {
   double grad_y;
 };
 
+// The terms over particle i's pairs, its begin and end included.
+template <class... Terms>
+inline void sum_pairs_of(std::size_t i, const NeighbourLists& lists, const PairKernels& kernels, Terms&... terms) {
+  const std::uint32_t* __restrict indices = lists.indices.data();
+  const double* __restrict w = kernels.w.data();
+  const double* __restrict grad_x = kernels.grad_x.data();
+  const double* __restrict grad_y = kernels.grad_y.data();
+  (terms.begin(i), ...);
+  for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
+    const NeighbourPair pair{indices[k], w[k], grad_x[k], grad_y[k]};
+    (terms.add(pair), ...);
+  }
+  (terms.end(i), ...);
+}
+
 // The particles `of` (indices, in storage order) are split into one contiguous block per thread
 // (`schedule(static)`): a block's neighbours are then mostly its own, which the other core has not
 // written. Like every per-evaluation pass, an orphaned `omp for`, with its barrier at the end.
 template <class... Terms>
 void sum_pairs(const std::vector<std::uint32_t>& of, const NeighbourLists& lists, const PairKernels& kernels,
                Terms... terms) {
-  const std::uint32_t* __restrict offsets = lists.offsets.data();
-  const std::uint32_t* __restrict indices = lists.indices.data();
-  const double* __restrict w = kernels.w.data();
-  const double* __restrict grad_x = kernels.grad_x.data();
-  const double* __restrict grad_y = kernels.grad_y.data();
 #pragma omp for schedule(static)
-  for (std::size_t q = 0; q < of.size(); ++q) {
-    const std::size_t i = of[q];
-    (terms.begin(i), ...);
-    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const NeighbourPair pair{indices[k], w[k], grad_x[k], grad_y[k]};
-      (terms.add(pair), ...);
-    }
-    (terms.end(i), ...);
-  }
+  for (std::size_t q = 0; q < of.size(); ++q) sum_pairs_of(of[q], lists, kernels, terms...);
 }
 
 }  // namespace lcmsph
