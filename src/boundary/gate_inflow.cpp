@@ -57,7 +57,7 @@ void GateInflow::update_buffer(Particles& P, const NeighbourLists& lists, const 
                                const ModelParameters& model, FlowFields& F) const {
   const std::size_t n = P.size();
   const double D = model.darcy_coefficient();
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != ParticleKind::inlet) continue;
     const ExtrapolatedState s = extrapolate_from_fluid(P, lists, K, i, model.gravity, D, false, nullptr,
@@ -68,6 +68,7 @@ void GateInflow::update_buffer(Particles& P, const NeighbourLists& lists, const 
     P.m[i] = P.rho[i] * particle_volume(static_cast<std::size_t>(P.tag[i]));
     F.visc_vx[i] = P.vx[i];
     F.visc_vy[i] = P.vy[i];
+    set_pair_factors(P, F, i);
   }
 }
 

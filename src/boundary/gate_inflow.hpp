@@ -43,7 +43,9 @@ class GateInflow {
   void seed(Particles& particles, double rest_density) const;
   // Buffer particles past the gate line become resin; a new row enters at the back.
   Conversion convert_and_refill(Particles& particles, double rest_density) const;
-  // Pressure, density and mass of every buffer particle from the resin ahead of it.
+  // Pressure, density and mass of every buffer particle from the resin ahead of it, and its factors of
+  // the pair sums (set_pair_factors). Within the solver's parallel region; its loop ends without a
+  // barrier (it reads only resin and writes only buffer particles): the caller's next one ends it.
   void update_buffer(Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                      const ModelParameters& model, FlowFields& fields) const;
   // Mean resin pressure over each gate segment, extrapolated to the gate line (reported gate pressure).

@@ -139,6 +139,7 @@ void update_vent_buffer(Particles& P, const NeighbourLists& lists, const PairKer
     P.rho[i] = scale * density_from_pressure(P.p[i], model.rest_density, model.sound_speed);
     F.visc_vx[i] = P.vx[i];
     F.visc_vy[i] = P.vy[i];
+    set_pair_factors(P, F, i);
   }
 }
 

@@ -54,8 +54,8 @@ void record_vent_arrivals(std::vector<VentRecord>& records, double time);
 // resin sees them. Returns the number removed.
 std::size_t remove_spent_outlets(Particles& particles, const std::vector<Opening>& vents, double depth);
 // Velocity (the Shepard average of the resin near it; kept where none is), pressure continued from p = 0
-// at the vent line, and density by the equation of state, of every outlet particle. Within the
-// solver's parallel region.
+// at the vent line, and density by the equation of state, of every outlet particle, and its factors of
+// the pair sums (set_pair_factors). Within the solver's parallel region.
 // The resin volume that straddles the vent lines, for a filled fraction and a vented volume that are
 // continuous in time: a particle is a parcel a spacing wide, so one centred s beyond a line (s < 0
 // inside) has clamp(1/2 + s / dx, 0, 1) of its volume out. Without it a row of resin leaving through a

@@ -19,6 +19,7 @@ void update_wall_particles(Particles& P, const NeighbourLists& lists, const Pair
       P.rho[w] = s * model.rest_density;
       P.m[w] = P.rho[w] * volume;
       F.visc_vx[w] = F.visc_vy[w] = 0.0;
+      set_pair_factors(P, F, w);
       continue;
     }
     const ExtrapolatedState e = extrapolate_from_fluid(P, lists, K, w, model.gravity, model.darcy_coefficient(),
@@ -29,6 +30,7 @@ void update_wall_particles(Particles& P, const NeighbourLists& lists, const Pair
     P.m[w] = P.rho[w] * volume;
     F.visc_vx[w] = -e.vx;  // 2 * 0 - v~
     F.visc_vy[w] = -e.vy;
+    set_pair_factors(P, F, w);
   }
 }
 

@@ -10,6 +10,7 @@
 namespace lcmsph {
 
 // `normals[w]` is the wall normal of wall particle w (walls are the first particles and never move).
+// Each wall particle's factors of the pair sums are set with its state (set_pair_factors).
 void update_wall_particles(Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                            const ModelParameters& model, double particle_volume, const std::vector<Vec2>& normals,
                            FlowFields& fields);

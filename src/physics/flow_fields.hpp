@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "physics/permeability_tensor.hpp"
+#include "sph/particles.hpp"
 
 namespace lcmsph {
 
@@ -45,5 +46,25 @@ struct FlowFields {
       v->assign(n, 0.0);
   }
 };
+
+// Particle j's factors of the viscous sum: phi_j/rho_j^2 for resin (0 elsewhere), 1/rho_j^2 for the
+// others (0 for resin). Needs fields.inv_rho2, and for resin fields.phi_*.
+inline void set_viscous_factors(const Particles& P, FlowFields& F, std::size_t j) {
+  const bool resin = P.kind[j] == ParticleKind::resin;
+  F.sxx_over_rho2[j] = resin ? F.phi_xx[j] * F.inv_rho2[j] : 0.0;
+  F.sxy_over_rho2[j] = resin ? F.phi_xy[j] * F.inv_rho2[j] : 0.0;
+  F.syy_over_rho2[j] = resin ? F.phi_yy[j] * F.inv_rho2[j] : 0.0;
+  F.borrow_inv_rho2[j] = resin ? 0.0 : F.inv_rho2[j];
+}
+
+// Particle i's factors of the pair sums, V = m/rho, 1/rho^2 and p/rho^2 (and for a particle other than
+// resin its viscous factors: the resin's come with its strain rate), set by whichever pass makes i's
+// p, rho and m final for the evaluation, so that no pass of its own, and no barrier, is needed for them.
+inline void set_pair_factors(const Particles& P, FlowFields& F, std::size_t i) {
+  F.volume[i] = P.m[i] / P.rho[i];
+  F.inv_rho2[i] = 1.0 / (P.rho[i] * P.rho[i]);
+  F.p_over_rho2[i] = P.p[i] * F.inv_rho2[i];
+  if (P.kind[i] != ParticleKind::resin) set_viscous_factors(P, F, i);
+}
 
 }  // namespace lcmsph

@@ -16,18 +16,9 @@ void prepare_viscous_factors(const Particles& particles, FlowFields& fields);
 void add_viscous_force(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                        double viscosity, FlowFields& fields);
 
-// Particle j's factors of the viscous sum: phi_j/rho_j^2 for resin (0 elsewhere), 1/rho_j^2 for the
-// others (0 for resin). Needs fields.inv_rho2, and for resin fields.phi_*.
-inline void set_viscous_factors(const Particles& P, FlowFields& F, std::size_t j) {
-  const bool resin = P.kind[j] == ParticleKind::resin;
-  F.sxx_over_rho2[j] = resin ? F.phi_xx[j] * F.inv_rho2[j] : 0.0;
-  F.sxy_over_rho2[j] = resin ? F.phi_xy[j] * F.inv_rho2[j] : 0.0;
-  F.syy_over_rho2[j] = resin ? F.phi_yy[j] * F.inv_rho2[j] : 0.0;
-  F.borrow_inv_rho2[j] = resin ? 0.0 : F.inv_rho2[j];
-}
-
 // strain_rate as a term of sum_pairs (sph/pair_sum.hpp), for resin particles: it writes fields.phi_* and
-// the particle's viscous factors (set_viscous_factors; those of the other particles are the caller's).
+// the particle's viscous factors (set_viscous_factors of flow_fields.hpp; the other particles' are
+// set with their state, set_pair_factors).
 // Needs fields.volume, visc_vx, visc_vy, inv_rho2.
 struct StrainRateTerm {
   const Particles& P;

@@ -128,18 +128,12 @@ void WcsphSolver::evaluate_rates() {
                                    model.sound_speed);
     F.visc_vx[i] = P.vx[i];
     F.visc_vy[i] = P.vy[i];
+    set_pair_factors(P, F, i);  // the boundary particles' with their updates below
   }
   compute_pair_kernels(P, lists_, kernel_, pair_kernels_);
-  inflow_->update_buffer(P, lists_, pair_kernels_, model, F);  // from resin only
+  inflow_->update_buffer(P, lists_, pair_kernels_, model, F);  // from resin only; no barrier (the vents' ends it)
   update_vent_buffer(P, lists_, pair_kernels_, model, mold_.vents(), F);
   update_wall_particles(P, lists_, pair_kernels_, model, particle_volume_, wall_normals_, F);  // from resin and buffer
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    F.volume[i] = P.m[i] / P.rho[i];
-    F.inv_rho2[i] = 1.0 / (P.rho[i] * P.rho[i]);
-    F.p_over_rho2[i] = P.p[i] * F.inv_rho2[i];
-    if (P.kind[i] != ParticleKind::resin) set_viscous_factors(P, F, i);  // the resin's: the strain rate's
-  }
 
   // The sums that read only the state, in one pass (sph/pair_sum.hpp); the strain rate also when the
   // viscous term is off (it is then not read).
