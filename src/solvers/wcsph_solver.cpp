@@ -47,7 +47,10 @@ WcsphSolver::WcsphSolver(const Case& c)
   const double dx = model.spacing;
   particle_volume_ = dx * dx;
   dt_ = derived_.time_step;
-  skin_ = 0.2 * dx;
+  // Every pass over the pairs reads the skin's pairs too, at zero weight: 0.1 dx lists 6 % fewer pairs
+  // than 0.2 dx, for twice the rebuilds (lists valid while no particle moved skin/2). Case 1 to 0.3 s
+  // on two threads ran 3-4 % faster, the strip at 0.1 m/s the same, both with byte-identical outputs.
+  skin_ = 0.1 * dx;
   shifting_coefficient_ = c.sph.shifting;
   density_filter_ = c.sph.density_filter;
   density_filter_every_ = c.sph.density_filter_every;
