@@ -117,10 +117,8 @@ void WcsphSolver::evaluate_rates() {
   const std::size_t n = P.size();
   // Symmetric unless the consistent form is on; it joins the first pass over the pairs.
   const bool symmetric_pressure = !(consistent_gradient_ && trapped_air_.live_bodies() == 0);
-  // One parallel region for the whole evaluation: each pass below is an orphaned `omp for`
-  // (with its barrier), so the threads are started once, not once per pass.
-#pragma omp parallel
-  {
+  // Called inside step()'s parallel region: each pass below is an orphaned `omp for` (with its
+  // barrier), so the threads are started once a step, not once per pass.
 #pragma omp single nowait
   indices_of(P, ParticleKind::resin, resin_);
 #pragma omp for schedule(static) nowait  // the kernels' first barrier ends it: they read no pressure
@@ -175,7 +173,6 @@ void WcsphSolver::evaluate_rates() {
     add_zone_capillary_force(P, preform_fields_.region, zone_capillary_jump_, F);
     add_trapped_air_force(P, air_, trapped_air_, kernel_, model.gradient_correction, F);
   }
-  }  // omp parallel
 }
 
 void WcsphSolver::step() {
@@ -191,9 +188,14 @@ void WcsphSolver::step() {
   const std::size_t n = P.size();
   const double dt = dt_;
 
+  double max_speed = 0.0;
+  // One parallel region for both evaluations and both updates: on this 2-core VM a region costs 3-5 µs
+  // to start, a barrier 2 µs.
+#pragma omp parallel
+  {
   // Eq. (15): predictor to the half step with the rates at t.
   evaluate_rates();
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == ParticleKind::wall) continue;
     x0_[i] = P.x[i]; y0_[i] = P.y[i]; vx0_[i] = P.vx[i]; vy0_[i] = P.vy[i]; rho0_[i] = P.rho[i];
@@ -207,8 +209,7 @@ void WcsphSolver::step() {
   // Eqs. (16)-(17): rates at the half step, corrected half-step state, then u(t+dt) = 2 u_c - u(t),
   // x(t+dt) = 2 x_c - x(t).
   evaluate_rates();
-  double max_speed = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_speed)
+#pragma omp for schedule(static) reduction(max : max_speed)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == ParticleKind::wall) continue;
     const bool resin = P.kind[i] == ParticleKind::resin;
@@ -217,6 +218,7 @@ void WcsphSolver::step() {
     if (resin) correct_full_step(rho0_[i], fields_.drho[i], dt, P.rho[i]);
     max_speed = std::max(max_speed, std::hypot(vcx, vcy));
   }
+  }  // omp parallel
   // Kernels of the half step: the positions differ by |v| dt / 2, 1e-4 of a spacing.
   if ((steps_ + 1) % density_filter_every_ == 0)
     filter_density(P, lists_, pair_kernels_, kernel_.value(0.0), density_filter_, fields_, front_force_);

@@ -50,7 +50,8 @@ class WcsphSolver final : public SolverCore {
   bool needs_air_lattice() const;
   void rebuild_neighbours();
   void build_lists();  // from rebuild_x_, rebuild_y_
-  void evaluate_rates();  // accelerations and density rates of the current state into fields_
+  // Accelerations and density rates of the current state into fields_; inside a parallel region.
+  void evaluate_rates();
   // Zoned or anisotropic preforms: each particle's region and its numbers into fields_ (walls keep
   // theirs), so that the terms read s = eps / eps_bulk, the resistance and the Forchheimer coefficient.
   void refresh_preform();
