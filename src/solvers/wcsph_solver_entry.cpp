@@ -46,9 +46,9 @@ const SolverEntry& wcsph_solver_entry() {
       .description = "wcsph (weakly compressible SPH)",
       .gates = {.pressure = false, .hole = false,
                 .limits = "the weakly compressible solver has constant-velocity gates on the outline only"},
-      // Neighbour lists with a skin and no matrix; measured throughput of case 1 and the strip on two
-      // threads since the fused pair passes (docs/performance.md): 3.1-4.0e6 on the full block.
-      .cost = {.bytes_per_particle = 2048.0, .seconds_per_particle_step = [](double) { return 1.0 / 3.0e6; },
+      // Neighbour lists with a skin and no matrix; measured throughput on two threads since the fused
+      // pair passes (docs/performance.md): 5.0-5.3e6 on the full block, 6.8e6 over case 1 to 0.3 s.
+      .cost = {.bytes_per_particle = 2048.0, .seconds_per_particle_step = [](double) { return 1.0 / 5.0e6; },
                .fill_factor = 0.0,
                .time_step = [](const DerivedParameters& d) { return d.time_step; },
                .fixed_step_key = [](const Case& c) -> const char* { return c.sph.time_step ? "sph.time_step" : nullptr; }},
