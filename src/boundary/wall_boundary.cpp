@@ -9,8 +9,10 @@ void update_wall_particles(Particles& P, const NeighbourLists& lists, const Pair
                            const ModelParameters& model, double volume, const std::vector<Vec2>& normals,
                            FlowFields& F) {
   const std::size_t n = P.size();
-// dynamic: the walls are stored first, and a static schedule would give them all to one thread
-#pragma omp for schedule(dynamic, 32)
+// Chunks of 64 dealt in turn: the walls are stored first, and one block per thread would give them all
+// to one. A dynamic schedule cost 28 µs a step on the block on two threads, more than one thread's
+// 15 (each chunk is claimed with an atomic, and most hold no wall); chunks of 64 ran the block 2 % faster.
+#pragma omp for schedule(static, 64)
   for (std::size_t w = 0; w < n; ++w) {
     if (P.kind[w] != ParticleKind::wall) continue;
     const double s = F.porous() ? F.porosity_scale[w] : 1.0;
