@@ -21,6 +21,12 @@ class LinearOperator {
   // Rows first .. end - 1 appended as CSR: each row's length, then its columns (sorted) and values.
   virtual void append_rows(Eigen::Index first, Eigen::Index end, std::vector<int>& lengths, std::vector<int>& columns,
                            std::vector<double>& values) const = 0;
+  // The same for the rows of a sparser SPD matrix close to this one, for a preconditioner to be built
+  // from (an AMG hierarchy then holds fewer entries per row); by default the rows themselves.
+  virtual void append_preconditioner_rows(Eigen::Index first, Eigen::Index end, std::vector<int>& lengths,
+                                          std::vector<int>& columns, std::vector<double>& values) const {
+    append_rows(first, end, lengths, columns, values);
+  }
   // The whole matrix, compressed, for a solver that factors it (an incomplete Cholesky); an operator
   // that holds none assembles it at the first call.
   virtual const SparseMatrixRM& matrix() const = 0;

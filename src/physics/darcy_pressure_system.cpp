@@ -155,14 +155,21 @@ void sort_row(int* col, double* val, int count) {
 
 }  // namespace
 
-int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs_out, std::vector<int>& slot) {
+int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs_out, std::vector<int>& slot,
+              RowPairs pairs) {
   const PressureRoles& roles = from.roles;
+  const Particles& P = from.P;
+  const double within2 = pairs.within * pairs.within;
   int count = 1;
   col[0] = static_cast<int>(u);
   val[0] = u < roles.storage.size() ? roles.storage[u] : 0.0;
+  bool paired = false;
   // A local sum: through rhs_out every store to val (a double, which may alias it) would reload it.
   double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
   for_each_pair_of(from, u, [&](std::uint32_t i, std::uint32_t j, int uj, double gij) {
+    const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
+    if (uj >= 0 && within2 > 0.0 && dx * dx + dy * dy > within2) return;
+    paired = true;
     val[0] += gij;
     rhs -= gij * known_pressure_drop(from, i, j);
     if (uj < 0) return;
@@ -177,8 +184,8 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
   for (int e = 1; e < count; ++e) slot[static_cast<std::size_t>(col[e])] = -1;
   // An unknown with no pair (a column whose buffer touches nothing yet) keeps x = 0 by an identity
   // row, so that the matrix stays definite.
-  if (count == 1 && val[0] == 0.0) {
-    val[0] = 1.0;
+  if (!paired && val[0] == 0.0) {
+    val[0] = pairs.empty_diagonal;
     rhs = 0.0;
   }
   rhs_out = rhs;

@@ -7,8 +7,10 @@
 namespace lcmsph {
 
 void PairPressureSystem::prepare(const Particles& P, const NeighbourLists& lists, const PairConductances& g,
-                                 const PressureRoles& roles, Vec2 rho_g, Eigen::VectorXd& b) {
+                                 const PressureRoles& roles, Vec2 rho_g, Eigen::VectorXd& b,
+                                 double preconditioner_within) {
   threads_ = omp_get_max_threads();
+  preconditioner_within_ = preconditioner_within;
   particles_ = &P;
   lists_ = &lists;
   g_ = &g;
@@ -81,6 +83,19 @@ void PairPressureSystem::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) con
 // alone would take a good part of a second for each.
 void PairPressureSystem::append_rows(Eigen::Index first, Eigen::Index end, std::vector<int>& lengths,
                                      std::vector<int>& columns, std::vector<double>& values) const {
+  append_rows_within(first, end, lengths, columns, values, 0.0);
+}
+
+void PairPressureSystem::append_preconditioner_rows(Eigen::Index first, Eigen::Index end, std::vector<int>& lengths,
+                                                    std::vector<int>& columns, std::vector<double>& values) const {
+  append_rows_within(first, end, lengths, columns, values, preconditioner_within_);
+}
+
+// A row of the preconditioner left without a pair (none of its pairs near) keeps the row's diagonal,
+// a Jacobi step on that unknown, so that M stays definite and scaled as A.
+void PairPressureSystem::append_rows_within(Eigen::Index first, Eigen::Index end, std::vector<int>& lengths,
+                                            std::vector<int>& columns, std::vector<double>& values,
+                                            double within) const {
   const RowSources sources{*particles_, *lists_, *g_, *roles_, tied_, rho_g_};
   const std::size_t rows = static_cast<std::size_t>(end - first);
   std::vector<std::size_t> room(rows + 1, 0);
@@ -99,8 +114,11 @@ void PairPressureSystem::append_rows(Eigen::Index first, Eigen::Index end, std::
     slot.resize(static_cast<std::size_t>(rows_of_system()), -1);
     double rhs = 0.0;
 #pragma omp for schedule(static, 256)
-    for (std::size_t r = 0; r < rows; ++r)
-      used[r] = build_row(sources, static_cast<std::size_t>(first) + r, col.data() + room[r], val.data() + room[r], rhs, slot);
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::size_t u = static_cast<std::size_t>(first) + r;
+      const RowPairs pairs = within > 0.0 ? RowPairs{within, diagonal_[static_cast<Eigen::Index>(u)]} : RowPairs{};
+      used[r] = build_row(sources, u, col.data() + room[r], val.data() + room[r], rhs, slot, pairs);
+    }
   }
   for (std::size_t r = 0; r < rows; ++r) {
     lengths.push_back(used[r]);

@@ -57,9 +57,18 @@ inline double known_pressure_drop(const RowSources& from, std::uint32_t i, std::
   return roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
 }
 
+// Which pairs a row sums: all, or (within > 0) only those of particles closer than `within`, for the
+// sparser rows of a preconditioner (pair_pressure_system.hpp). A row left with no pair at all is the
+// identity row x_u = 0 scaled by empty_diagonal.
+struct RowPairs {
+  double within = 0.0;
+  double empty_diagonal = 1.0;
+};
+
 // Unknown u's row into col / val (its columns sorted, the diagonal among them) and its right-hand side;
 // returns the row's length, at most 1 + the pairs of its particles. `slot`: where each column sits in
 // the row being built (-1 elsewhere, as it is left; one entry per unknown).
-int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs_out, std::vector<int>& slot);
+int build_row(const RowSources& from, std::size_t u, int* col, double* val, double& rhs_out, std::vector<int>& slot,
+              RowPairs pairs = {});
 
 }  // namespace lcmsph

@@ -7,6 +7,11 @@
 
 namespace lcmsph {
 
+// The reach, in spacings, of the pairs the AMG preconditioner is built from. At 1.5 (the offsets (1,0)
+// and (1,1) only) a new hierarchy needed 10 iterations instead of 3; at 2.1 it needs 3.4, for 13 entries
+// a row instead of 21.
+constexpr double kPreconditionerReach = 2.1;
+
 // Unknowns in storage order (the lattice's rows): the filled nodes and the walls next to them or to a
 // gate buffer; then one per column of a gate that is not pressure-driven (its flux the source); then
 // one per body of trapped air that the resin touches. Known: the nodes not yet full at the front's
@@ -141,7 +146,10 @@ void DarcyCvSolver::solve_pressure() {
   const Vec2 rho_g = model.rest_density * model.gravity;
   {
     ScopedPhase timer(phase_times_, "assembly");
-    system_.prepare(P, lists_, conductance_, roles_, rho_g, rhs_);  // no matrix: see pair_pressure_system.hpp
+    // No matrix (see pair_pressure_system.hpp). The AMG preconditioner is built from the pairs closer
+    // than 2.1 dx: the lattice's offsets (1,0), (1,1) and (2,0), 12 of the kernel's 20 (see
+    // docs/darcy-cv-solver.md for the measurements).
+    system_.prepare(P, lists_, conductance_, roles_, rho_g, rhs_, kPreconditionerReach * derived_.model.spacing);
   }
   ScopedPhase timer(phase_times_, "pressure_solve");
   std::vector<GateColumn>& columns = gates_.columns();

@@ -137,6 +137,7 @@ class OneHypreThread {
 // the solve that set it up, and kKeptExtraIterations more; one that needs over kKeptMaxIterations sets
 // up again in the same solve.
 constexpr int kKeptMaxIterations = 50, kKeptExtraIterations = 4;  // a kept hierarchy that needs more sets up again in the same solve
+constexpr int kFreshMaxIterations = 1000;  // as hypre's PCG is given
 
 class HypreAmgSolver final : public PressureLinearSolver {
  public:
@@ -190,20 +191,35 @@ class HypreAmgSolver final : public PressureLinearSolver {
   // preconditions them (4-5 iterations): its V-cycle on the unknowns it knew, the diagonal on the new.
   // It is kept while the system has at most 10 % unknowns it did not know and converges within the
   // limits above; the panel at 2.5 mm: the solves 44 and 34 s against 58 and 60 s set up every step.
-  // A is used through its action and rows only: hypre's copy of it, made at the set-up, is the one
-  // matrix held (the fixed-particle solver passes an operator that holds none).
+  // A is used through its action and rows only. The hierarchy is built from A's preconditioner rows
+  // (the fixed-particle solver's nearest pairs, a third of its entries) and CG runs on A's action:
+  // hypre's copy of those rows, made at the set-up, is the one matrix held.
   LinearSolveReport solve_continued(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                     const std::vector<int>& ids, int ids_end) override {
     if (kept_usable(A, ids, ids_end)) {
-      const LinearSolveReport report = pcg_on_kept_hierarchy(A, b, x);
+      const LinearSolveReport report = pcg_on_kept_hierarchy(A, b, x, kKeptMaxIterations);
       if (report.iterations > kept_iteration_limit_) kept_rows_ = 0;  // the next system sets up again
       if (report.converged) return report;
     }
-    const LinearSolveReport report = solve_to(A, b, x, tolerance_);
+    kept_rows_ = 0;
+    const Eigen::Index n = A.rows();
+    if (x.size() != n) x = Eigen::VectorXd::Zero(n);
+    if (n == 0 || b.norm() == 0.0) {  // the solution of an SPD system with b = 0 is 0
+      x.setZero();
+      LinearSolveReport report;
+      report.method = name();
+      report.converged = true;
+      return report;
+    }
+    set_up_preconditioner(A);
+    kept_rows_ = static_cast<int>(n);
+    kept_of_unknown_.resize(static_cast<std::size_t>(n));
+    std::iota(kept_of_unknown_.begin(), kept_of_unknown_.end(), 0);
+    const LinearSolveReport report = pcg_on_kept_hierarchy(A, b, x, kFreshMaxIterations);
     kept_unknown_of_id_.assign(static_cast<std::size_t>(ids_end), -1);
     for (std::size_t u = 0; u < ids.size(); ++u) kept_unknown_of_id_[static_cast<std::size_t>(ids[u])] = static_cast<int>(u);
-    kept_rows_ = static_cast<int>(A.rows());
     kept_iteration_limit_ = std::max(2 * report.iterations, report.iterations + kKeptExtraIterations);
+    if (!report.converged) kept_rows_ = 0;
     return report;
   }
 
@@ -241,7 +257,10 @@ class HypreAmgSolver final : public PressureLinearSolver {
     }
   }
 
-  LinearSolveReport pcg_on_kept_hierarchy(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  // CG on A's action, preconditioned by apply_kept, from x; it stops on the recursive residual and
+  // then checks the true one, and goes on from that (once) where rounding has set the two apart.
+  LinearSolveReport pcg_on_kept_hierarchy(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                          int max_iterations) {
     const OneHypreThread one_thread;
     LinearSolveReport report;
     report.method = name();
@@ -254,25 +273,28 @@ class HypreAmgSolver final : public PressureLinearSolver {
       return report;
     }
     Eigen::VectorXd r(n), z(n), p(n), q(n);
-    A.apply(x, q);
-    r = b - q;
-    apply_kept(A, r, z);
-    p = z;
-    double rz = r.dot(z);
-    for (report.iterations = 0; report.iterations < kKeptMaxIterations; ++report.iterations) {
-      if (r.norm() <= tolerance_ * b_norm) break;
-      A.apply(p, q);
-      const double alpha = rz / p.dot(q);
-      x += alpha * p;
-      r -= alpha * q;
+    for (int start = 0; start < 2; ++start) {
+      A.apply(x, q);
+      r = b - q;
       apply_kept(A, r, z);
-      const double rz_next = r.dot(z);
-      p = z + (rz_next / rz) * p;
-      rz = rz_next;
+      p = z;
+      double rz = r.dot(z);
+      for (; report.iterations < max_iterations; ++report.iterations) {
+        if (r.norm() <= tolerance_ * b_norm) break;
+        A.apply(p, q);
+        const double alpha = rz / p.dot(q);
+        x += alpha * p;
+        r -= alpha * q;
+        apply_kept(A, r, z);
+        const double rz_next = r.dot(z);
+        p = z + (rz_next / rz) * p;
+        rz = rz_next;
+      }
+      HYPRE_ClearAllErrors();
+      report.relative_residual = relative_residual(A, b, x);
+      report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
+      if (report.converged || report.iterations >= max_iterations || !std::isfinite(report.relative_residual)) break;
     }
-    HYPRE_ClearAllErrors();
-    report.relative_residual = relative_residual(A, b, x);
-    report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance_;
     return report;
   }
 
@@ -341,9 +363,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
               "a kept AMG matrix of inconsistent sizes");
     loaded_ = Eigen::Map<const SparseMatrixRM>(rows, rows, static_cast<Eigen::Index>(values.size()), outer.data(),
                                                inner.data(), values.data());
-    const OneHypreThread one_thread;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(rows);
-    set_up(CsrOperator(loaded_), zero, zero, tolerance_);
+    set_up_preconditioner(CsrOperator(loaded_));
     kept_rows_ = rows;
   }
 
@@ -393,17 +413,22 @@ class HypreAmgSolver final : public PressureLinearSolver {
     return row;
   }
 
-  // hypre's objects for A, its hierarchy and PCG, with b and x as the right-hand side and first guess.
-  // A's rows are read in blocks, twice (their lengths, then the rows): hypre's copy is then the only
-  // whole matrix that the set-up takes.
-  void set_up(const LinearOperator& A, const Eigen::VectorXd& b_in, const Eigen::VectorXd& x_out, double tolerance) {
+  // hypre's copy of A's rows (or of its preconditioner's), b and x as the right-hand side and first
+  // guess. The rows are read in blocks, twice (their lengths, then the rows): hypre's copy is then the
+  // only whole matrix that the set-up takes.
+  void make_hypre_system(const LinearOperator& A, bool preconditioner_rows, const double* b_in, const double* x_in) {
     const int n = static_cast<int>(A.rows());
+    const auto append = [&](int first, int end, std::vector<int>& lengths, std::vector<int>& columns,
+                            std::vector<double>& values) {
+      if (preconditioner_rows) A.append_preconditioner_rows(first, end, lengths, columns, values);
+      else A.append_rows(first, end, lengths, columns, values);
+    };
     constexpr int kBlock = 32768;
     std::vector<int> indices(n), row_sizes, columns;
     std::vector<double> values;
     std::iota(indices.begin(), indices.end(), 0);
     for (int first = 0; first < n; first += kBlock) {
-      A.append_rows(first, std::min(n, first + kBlock), row_sizes, columns, values);
+      append(first, std::min(n, first + kBlock), row_sizes, columns, values);
       columns.clear();
       values.clear();
     }
@@ -422,19 +447,24 @@ class HypreAmgSolver final : public PressureLinearSolver {
       block_sizes.clear();
       columns.clear();
       values.clear();
-      A.append_rows(first, end, block_sizes, columns, values);
+      append(first, end, block_sizes, columns, values);
       HYPRE_IJMatrixSetValues(h.A, end - first, block_sizes.data(), indices.data() + first, columns.data(), values.data());
     }
     HYPRE_IJMatrixAssemble(h.A);
     for (auto* v : {&row_sizes, &block_sizes, &columns, &off_diagonal_sizes}) std::vector<int>().swap(*v);
     std::vector<double>().swap(values);  // freed before the hierarchy is built
-    h.b = make_vector(n, indices.data(), b_in.data());
-    h.x = make_vector(n, indices.data(), x_out.data());  // the warm start
+    h.b = make_vector(n, indices.data(), b_in);
+    h.x = make_vector(n, indices.data(), x_in);
     HYPRE_IJMatrixGetObject(h.A, reinterpret_cast<void**>(&A_par_));
     HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&b_par_));
     HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&x_par_));
-
     h.amg = make_amg_preconditioner();
+  }
+
+  // hypre's A, its hierarchy and PCG, with b and x as the right-hand side and first guess.
+  void set_up(const LinearOperator& A, const Eigen::VectorXd& b_in, const Eigen::VectorXd& x_out, double tolerance) {
+    make_hypre_system(A, false, b_in.data(), x_out.data());
+    HypreObjects& h = *last_;
     HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &h.pcg);
     HYPRE_PCGSetTol(h.pcg, tolerance);
     HYPRE_PCGSetTwoNorm(h.pcg, 1);  // stop on |r|_2 / |b|_2, the residual we report
@@ -444,6 +474,16 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_PCGSetPrecond(h.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                         reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h.amg);
     HYPRE_ParCSRPCGSetup(h.pcg, A_par_, b_par_, x_par_);
+  }
+
+  // The hierarchy alone, of A's preconditioner rows, for solve_continued's CG on A's action (no PCG
+  // object, whose three work vectors would be unused); b and x are the V-cycle's.
+  void set_up_preconditioner(const LinearOperator& A) {
+    const OneHypreThread one_thread;
+    kept_z_.assign(static_cast<std::size_t>(A.rows()), 0.0);
+    make_hypre_system(A, true, kept_z_.data(), kept_z_.data());
+    matrix_ = nullptr;  // no solve_again on these rows
+    HYPRE_BoomerAMGSetup(last_->amg, A_par_, b_par_, x_par_);
   }
 
  private:
