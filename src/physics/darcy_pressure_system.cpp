@@ -32,8 +32,30 @@ double lattice_kernel_sum(const Kernel& kernel, double dx) {
   return sum;
 }
 
-void laplacian_volumes(const Particles& P, const NeighbourLists& lists, const PairKernels& K, double self_weight,
-                       double lattice_sum, std::vector<double>& volume) {
+namespace {
+
+// Where the volumes and conductances take a pair's kernel weight W_ij and its -W'(r_ij) / r_ij from:
+// the pair kernels of the step, or the kernel at the pair's distance.
+struct StoredPairKernels {
+  const PairKernels& K;
+  double weight(std::uint32_t k, double, double) const { return K.w[k]; }
+  double radial_factor(std::uint32_t k, double dx, double dy) const {
+    return -(dx * K.grad_x[k] + dy * K.grad_y[k]) / (dx * dx + dy * dy);
+  }
+};
+
+struct KernelAtDistance {
+  const Kernel& kernel;
+  double weight(std::uint32_t, double dx, double dy) const { return kernel.value(std::sqrt(dx * dx + dy * dy)); }
+  double radial_factor(std::uint32_t, double dx, double dy) const {
+    const double r = std::sqrt(dx * dx + dy * dy);
+    return -kernel.derivative(r) / r;
+  }
+};
+
+template <class PairWeights>
+void volumes_of(const Particles& P, const NeighbourLists& lists, const PairWeights& K, double self_weight,
+                double lattice_sum, std::vector<double>& volume) {
   const std::size_t n = P.size();
   volume.resize(n);
 #pragma omp parallel for schedule(static, 256)
@@ -43,22 +65,19 @@ void laplacian_volumes(const Particles& P, const NeighbourLists& lists, const Pa
     double sigma = volume[i] * self_weight;
     for (std::uint32_t k = lists.offsets[i]; k < lists.offsets[i + 1]; ++k) {
       const std::uint32_t j = lists.indices[k];
-      sigma += P.m[j] / P.rho[j] * K.w[k];
+      sigma += P.m[j] / P.rho[j] * K.weight(k, P.x[i] - P.x[j], P.y[i] - P.y[j]);
     }
     if (sigma > 0.0) volume[i] *= lattice_sum / sigma;
   }
 }
 
-namespace {
-
 bool is_wall(const Particles& P, std::size_t i) { return P.kind[i] == ParticleKind::wall; }
 
-}  // namespace
-
-void pair_conductances(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
-                       const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
-                       const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
-                       PairConductances& g) {
+template <class PairWeights>
+void conductances_of(const Particles& P, const NeighbourLists& lists, const PairWeights& K,
+                     const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
+                     const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
+                     PairConductances& g) {
   g.assign(lists.indices.size(), 0.0);
   const std::size_t n = P.size();
   const bool anisotropic = !directional.empty(), corrected = !moment.empty();
@@ -71,7 +90,7 @@ void pair_conductances(const Particles& P, const NeighbourLists& lists, const Pa
       const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
       const double r2 = dx * dx + dy * dy;
       if (r2 == 0.0) continue;
-      const double factor = -(dx * K.grad_x[k] + dy * K.grad_y[k]) / r2;  // -W'(r) / r
+      const double factor = K.radial_factor(k, dx, dy);  // -W'(r) / r
       if (factor <= 0.0) continue;  // the quartic's tail (1.8 < r/h < 2) would give a negative conductance
       double ki = mobility[i], kj = mobility[j];
       if (anisotropic) {
@@ -89,6 +108,32 @@ void pair_conductances(const Particles& P, const NeighbourLists& lists, const Pa
       g[k] = gij;
     }
   }
+}
+
+}  // namespace
+
+void laplacian_volumes(const Particles& P, const NeighbourLists& lists, const PairKernels& K, double self_weight,
+                       double lattice_sum, std::vector<double>& volume) {
+  volumes_of(P, lists, StoredPairKernels{K}, self_weight, lattice_sum, volume);
+}
+
+void laplacian_volumes(const Particles& P, const NeighbourLists& lists, const Kernel& kernel, double lattice_sum,
+                       std::vector<double>& volume) {
+  volumes_of(P, lists, KernelAtDistance{kernel}, kernel.value(0.0), lattice_sum, volume);
+}
+
+void pair_conductances(const Particles& P, const NeighbourLists& lists, const PairKernels& K,
+                       const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
+                       const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
+                       PairConductances& g) {
+  conductances_of(P, lists, StoredPairKernels{K}, mobility, directional, moment, volume, kappa, g);
+}
+
+void pair_conductances(const Particles& P, const NeighbourLists& lists, const Kernel& kernel,
+                       const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
+                       const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
+                       PairConductances& g) {
+  conductances_of(P, lists, KernelAtDistance{kernel}, mobility, directional, moment, volume, kappa, g);
 }
 
 void spacing_moments(const Particles& P, const NeighbourLists& lists, const PairKernels& K,

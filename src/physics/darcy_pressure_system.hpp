@@ -57,6 +57,11 @@ struct PressureRoles {
 // at 1 mm: 17-23 % below the finite-volume oracle's with mass volumes); on the lattice they are m / rho.
 void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
                        double self_weight, double lattice_sum, std::vector<double>& volume);
+// The same with each pair's kernel taken at its distance when needed, for a solver that builds its
+// operator once (the fixed-particle Darcy solver): the stored pair kernels, 24 bytes a pair, were the
+// peak memory of its set-up (on the panel at 1 mm, 295 MB of 546).
+void laplacian_volumes(const Particles& particles, const NeighbourLists& lists, const Kernel& kernel,
+                       double lattice_sum, std::vector<double>& volume);
 
 // g_ij per list entry, in single precision: with the neighbour lists the largest per-pair array of a
 // large run (8 of its 12 bytes in double), and 7 digits lie far below the discretisation's error; the
@@ -69,6 +74,10 @@ using PairConductances = std::vector<float>;
 // `moment` empty: nothing more. Otherwise each resin particle's spacing moment (spacing_moments), and
 // the pair's conductance is divided by the mean of e.M.e at its two ends.
 void pair_conductances(const Particles& particles, const NeighbourLists& lists, const PairKernels& kernels,
+                       const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
+                       const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
+                       PairConductances& g);
+void pair_conductances(const Particles& particles, const NeighbourLists& lists, const Kernel& kernel,
                        const std::vector<double>& mobility, const std::vector<Tensor2>& directional,
                        const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
                        PairConductances& g);

@@ -129,17 +129,14 @@ void DarcyCvSolver::build_operator() {
     options.wants_list[i] = is_ambient_node(i) ? 0 : 1;
   }
   lists_ = find_neighbours(P.x, P.y, options);
-  PairKernels kernels;
-#pragma omp parallel
-  compute_pair_kernels(P, lists_, kernel_, kernels);
   std::vector<double> volume;
-  laplacian_volumes(P, lists_, kernels, kernel_.value(0.0), lattice_kernel_sum(kernel_, dx), volume);
+  laplacian_volumes(P, lists_, kernel_, lattice_kernel_sum(kernel_, dx), volume);
   std::vector<Tensor2> directional;
   if (!region_directional_.empty()) {
     directional.resize(n);
     for (std::size_t i = 0; i < n; ++i) directional[i] = region_directional_[preform_fields_.region[i]];
   }
-  pair_conductances(P, lists_, kernels, preform_fields_.mobility, directional, {}, volume,
+  pair_conductances(P, lists_, kernel_, preform_fields_.mobility, directional, {}, volume,
                     laplacian_normalisation(kernel_, dx), conductance_);
   // From here on only the regions and porosities are read (the velocities take K from the region): the
   // per-particle copies of the regions' tensors would be a twentieth of a large run's memory.
