@@ -64,14 +64,18 @@ struct LoopState {
 };
 
 // The solver's state to go back to if the run turns unsound, written over `previous` (the one it
-// replaces, whose storage it reuses: a second copy of a large state would be the run's peak memory).
+// replaces). It is counted first: it goes into previous's storage where that holds it, and otherwise
+// the old storage is freed before the new is taken at the state's size. A buffer that grew on the
+// write (libstdc++ doubles a string's capacity even on reserve) had held, with the old one, three
+// times the state: on the panel at 2 mm 32 MB at the run's peak, a fifth of it.
 void keep_fallback_state(FillSolver& solver, std::string& previous) {
-  const std::size_t last = previous.size();
+  StateArchive size = StateArchive::counter(StateArchive::Use::fallback);
+  solver.serialise(size);
+  if (previous.capacity() < size.written()) std::string().swap(previous);
   StateArchive out(StateArchive::Use::fallback, std::move(previous));
-  out.reserve(last + last / 16);
+  out.reserve(size.written());
   solver.serialise(out);
   previous = out.release();
-  if (previous.capacity() > previous.size() + previous.size() / 4) previous.shrink_to_fit();  // the first one grew by doubling
 }
 
 void restore_state(FillSolver& solver, const std::string& state) {
