@@ -21,16 +21,18 @@ constexpr char kMagic[8] = {'L', 'C', 'M', 'S', 'P', 'H', 'C', 'K'};
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
 constexpr std::size_t kHeaderSize = sizeof(kMagic) + 4 + 4 + 8 + 4;
 
-std::uint32_t crc32_of(std::string_view bytes) {
-  uLong crc = crc32(0L, Z_NULL, 0);
+std::uint32_t crc32_update(std::uint32_t crc, std::string_view bytes) {
+  uLong c = crc;
   // zlib takes a uInt length: feed large payloads in pieces.
   for (std::size_t offset = 0; offset < bytes.size();) {
     const std::size_t piece = std::min<std::size_t>(bytes.size() - offset, 1u << 30);
-    crc = crc32(crc, reinterpret_cast<const Bytef*>(bytes.data() + offset), static_cast<uInt>(piece));
+    c = crc32(c, reinterpret_cast<const Bytef*>(bytes.data() + offset), static_cast<uInt>(piece));
     offset += piece;
   }
-  return static_cast<std::uint32_t>(crc);
+  return static_cast<std::uint32_t>(c);
 }
+
+std::uint32_t crc32_of(std::string_view bytes) { return crc32_update(static_cast<std::uint32_t>(crc32(0L, Z_NULL, 0)), bytes); }
 
 template <class T>
 void put(std::string& out, T v) {
@@ -57,15 +59,65 @@ long long step_of(const std::filesystem::path& file) {
 
 }  // namespace
 
-void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload) {
+namespace {
+
+std::string header_of(std::uint64_t payload_size, std::uint32_t crc) {
   std::string header;
   header.reserve(kHeaderSize);
   header.append(kMagic, sizeof(kMagic));
   put<std::uint32_t>(header, kCheckpointFormatVersion);
   put<std::uint32_t>(header, kByteOrderMark);
-  put<std::uint64_t>(header, payload.size());
-  put<std::uint32_t>(header, crc32_of(payload));
-  write_file_atomically(file, {header, payload});  // the payload is not copied behind the header
+  put<std::uint64_t>(header, payload_size);
+  put<std::uint32_t>(header, crc);
+  return header;
+}
+
+// A streamed state's pieces, checksummed and written to the file in blocks of 1 MB (an archive's
+// values come a few bytes at a time; its arrays go straight through).
+class ChecksummedFileSink {
+ public:
+  explicit ChecksummedFileSink(AtomicFileWriter* out) : out_(out) {
+    if (out_ != nullptr) block_.reserve(kBlock);
+  }
+  void operator()(std::string_view piece) {
+    crc_ = crc32_update(crc_, piece);
+    if (out_ == nullptr) return;
+    if (block_.size() + piece.size() > kBlock) flush();
+    if (piece.size() >= kBlock) out_->write(piece);
+    else block_.append(piece);
+  }
+  void flush() {
+    if (!block_.empty()) out_->write(block_);
+    block_.clear();
+  }
+  std::uint32_t crc() const { return crc_; }
+
+ private:
+  static constexpr std::size_t kBlock = 1 << 20;
+  AtomicFileWriter* out_;
+  std::string block_;
+  std::uint32_t crc_ = static_cast<std::uint32_t>(crc32(0L, Z_NULL, 0));
+};
+
+}  // namespace
+
+void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload) {
+  write_file_atomically(file, {header_of(payload.size(), crc32_of(payload)), payload});  // no copy of the payload
+}
+
+void write_checkpoint_file(const std::filesystem::path& file, const StateWriter& state) {
+  ChecksummedFileSink digest(nullptr);
+  StateArchive count = StateArchive::streaming(StateArchive::Use::checkpoint, digest);
+  state(count);
+  AtomicFileWriter out(file);
+  out.write(header_of(count.written(), digest.crc()));
+  ChecksummedFileSink sink(&out);
+  StateArchive write = StateArchive::streaming(StateArchive::Use::checkpoint, sink);
+  state(write);
+  sink.flush();
+  if (write.written() != count.written() || sink.crc() != digest.crc())
+    throw OutputError(fmt::format("cannot write {}: the state changed while it was written", file.string()));
+  out.commit();
 }
 
 CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
@@ -113,15 +165,30 @@ CheckpointRead read_checkpoint_file(const std::filesystem::path& file) {
 CheckpointDirectory::CheckpointDirectory(std::filesystem::path directory, int keep)
     : directory_(std::move(directory)), keep_(std::max(keep, 1)) {}
 
-std::filesystem::path CheckpointDirectory::write(long long step, std::string_view payload) const {
+std::filesystem::path CheckpointDirectory::file_of(long long step) const {
   create_output_directory(directory_);
-  const std::filesystem::path file = directory_ / fmt::format("step_{:09d}.ckpt", step);
-  write_checkpoint_file(file, payload);
+  return directory_ / fmt::format("step_{:09d}.ckpt", step);
+}
+
+void CheckpointDirectory::remove_older() const {
   const std::vector<std::filesystem::path> all = files();
   for (std::size_t k = static_cast<std::size_t>(keep_); k < all.size(); ++k) {
     std::error_code ignored;  // an old checkpoint left behind costs disk space, nothing else
     std::filesystem::remove(all[k], ignored);
   }
+}
+
+std::filesystem::path CheckpointDirectory::write(long long step, std::string_view payload) const {
+  const std::filesystem::path file = file_of(step);
+  write_checkpoint_file(file, payload);
+  remove_older();
+  return file;
+}
+
+std::filesystem::path CheckpointDirectory::write(long long step, const StateWriter& state) const {
+  const std::filesystem::path file = file_of(step);
+  write_checkpoint_file(file, state);
+  remove_older();
   return file;
 }
 

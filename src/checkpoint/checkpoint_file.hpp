@@ -6,10 +6,13 @@
 // a kill or a power cut, or corrupted later, is never taken for a good one.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "common/state_stream.hpp"
 
 namespace lcmsph {
 
@@ -18,8 +21,16 @@ namespace lcmsph {
 // close) and the weakly compressible solver's vent buffer.
 inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
+// Writes a state into the archive it is given; called twice by a streamed write, it must write the
+// same bytes both times.
+using StateWriter = std::function<void(StateArchive&)>;
+
 // Throws OutputError if it cannot be written.
 void write_checkpoint_file(const std::filesystem::path& file, std::string_view payload);
+// The same with the payload streamed from `state` into the file: once to count and checksum it, once
+// to write it, in blocks, so that no copy of a large state is held. A state that changed between the
+// two (its checksum differs) throws OutputError and leaves any earlier file as it was.
+void write_checkpoint_file(const std::filesystem::path& file, const StateWriter& state);
 
 struct CheckpointRead {
   std::string payload;
@@ -35,6 +46,7 @@ class CheckpointDirectory {
 
   // Writes the checkpoint of `step`, then removes all but the newest `keep`. Returns its path.
   std::filesystem::path write(long long step, std::string_view payload) const;
+  std::filesystem::path write(long long step, const StateWriter& state) const;  // streamed
 
   // The checkpoint files present, newest first.
   std::vector<std::filesystem::path> files() const;
@@ -51,6 +63,9 @@ class CheckpointDirectory {
   const std::filesystem::path& path() const { return directory_; }
 
  private:
+  std::filesystem::path file_of(long long step) const;
+  void remove_older() const;
+
   std::filesystem::path directory_;
   int keep_;
 };

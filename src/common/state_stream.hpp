@@ -44,6 +44,17 @@ class StateArchive {
     a.counting_ = true;
     return a;
   }
+  // Writes a state for `use` piece by piece into `sink` (a callable taking std::string_view), keeping
+  // none of it: a checkpoint streamed to its file, without the copy in memory that was a large run's
+  // peak (the panel at 1 mm: 150 MB). `sink` must outlive the archive.
+  template <class Sink>
+  static StateArchive streaming(Use use, Sink& sink) {
+    StateArchive a(use);
+    a.counting_ = true;
+    a.sink_ = &sink;
+    a.send_ = [](void* to, std::string_view piece) { (*static_cast<Sink*>(to))(piece); };
+    return a;
+  }
 
   bool loading() const { return reading_; }
   // Writing: whether the state is for a checkpoint (see Use).
@@ -118,7 +129,7 @@ class StateArchive {
     if (reading_ && !ok) throw CheckpointError("checkpoint layout: " + std::string(what));
   }
 
-  // Writing: the bytes so far (none when counting), and their count.
+  // Writing: the bytes so far (none when counting or streaming), and their count.
   const std::string& bytes() const { return out_; }
   std::size_t written() const { return counting_ ? counted_ : out_.size(); }
   std::string release() { return std::move(out_); }
@@ -127,8 +138,12 @@ class StateArchive {
 
  private:
   void put(const char* data, std::size_t n) {
-    if (counting_) counted_ += n;
-    else out_.append(data, n);
+    if (counting_) {
+      counted_ += n;
+      if (sink_ != nullptr) send_(sink_, std::string_view(data, n));
+    } else {
+      out_.append(data, n);
+    }
   }
 
   const char* take(std::size_t n) {
@@ -142,6 +157,8 @@ class StateArchive {
   Use use_ = Use::checkpoint;
   bool counting_ = false;
   std::size_t counted_ = 0;
+  void* sink_ = nullptr;  // streaming(): where the pieces go, and how
+  void (*send_)(void*, std::string_view) = nullptr;
   std::string out_;
   std::string_view in_;
   std::size_t position_ = 0;

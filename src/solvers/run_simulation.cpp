@@ -333,19 +333,13 @@ class RunLoop {
     return RunStatus::interrupted;
   }
 
-  // The state is counted before it is written, so that its buffer is taken once at its size: a
-  // checkpoint of a large run is a good part of its memory, and a buffer grown by doubling could be
-  // twice that.
+  // The state is streamed into the file (counted and checksummed first): a copy of it in memory
+  // was a large run's peak (the panel at 1 mm: 150 MB, a fifth of the run's).
   void write_checkpoint() {
     const double wall_before = loop_.wall_before;
     loop_.wall_before += seconds_since(wall_start_);  // what a resume adds its own wall time to
-    StateArchive size = StateArchive::counter(StateArchive::Use::checkpoint);
-    serialise(size);
-    StateArchive out;
-    out.reserve(size.written());
-    serialise(out);
+    last_checkpoint_ = checkpoints_.write(solver_.steps(), [this](StateArchive& a) { serialise(a); });
     loop_.wall_before = wall_before;
-    last_checkpoint_ = checkpoints_.write(solver_.steps(), out.bytes());
     last_checkpoint_wall_ = std::chrono::steady_clock::now();
   }
 

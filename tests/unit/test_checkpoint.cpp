@@ -14,6 +14,7 @@
 
 #include "checkpoint/checkpoint_file.hpp"
 #include "common/atomic_file.hpp"
+#include "common/output_error.hpp"
 #include "sph/particles.hpp"
 #include "common/state_stream.hpp"
 
@@ -215,6 +216,44 @@ TEST_F(CheckpointTest, CounterCountsTheBytesAWriteTakes) {
   EXPECT_TRUE(counter.bytes().empty());
   EXPECT_EQ(out.written(), out.bytes().size());
   EXPECT_GT(out.written(), 8000u);
+}
+
+// A checkpoint streamed from its state (run_simulation) is the file a buffered write of the same
+// state gives, byte for byte, across several of its 1 MB blocks; a state that changes between the
+// counting pass and the write throws, and leaves the file that was there as it was, and no .tmp.
+TEST_F(CheckpointTest, StreamedCheckpointIsTheBufferedOneAndRefusesAStateThatChanged) {
+  std::vector<double> values(400000);  // 3.2 MB
+  for (std::size_t k = 0; k < values.size(); ++k) values[k] = 0.5 * static_cast<double>(k);
+  std::vector<std::int32_t> ids(1000, 7);
+  int passes = 0;
+  const StateWriter state = [&](StateArchive& a) {
+    ++passes;
+    a.section("streamed");
+    for (std::int32_t& id : ids) a.value(id);  // many small pieces
+    a.values(values);
+    std::string text = "a gate";
+    a.text(text);
+  };
+  StateArchive buffered;
+  state(buffered);
+  const fs::path by_buffer = dir_ / "buffered.ckpt", by_stream = dir_ / "streamed.ckpt";
+  write_checkpoint_file(by_buffer, buffered.bytes());
+  passes = 0;
+  write_checkpoint_file(by_stream, state);
+  EXPECT_EQ(passes, 2);
+  EXPECT_EQ(bytes_of(by_stream), bytes_of(by_buffer));
+  const CheckpointRead read = read_checkpoint_file(by_stream);
+  EXPECT_TRUE(read.problem.empty()) << read.problem;
+  EXPECT_EQ(read.payload, buffered.bytes());
+
+  const std::string before = bytes_of(by_stream);
+  const StateWriter changing = [&](StateArchive& a) {
+    state(a);
+    values[12345] += 1.0;  // the second pass writes another value of the same size
+  };
+  EXPECT_THROW(write_checkpoint_file(by_stream, changing), OutputError);
+  EXPECT_EQ(bytes_of(by_stream), before);
+  for (const auto& entry : fs::directory_iterator(dir_)) EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
 }
 
 // A fallback state is written into the storage of the one it replaces (run_simulation's last good
