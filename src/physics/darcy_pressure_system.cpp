@@ -212,8 +212,10 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
   // A local sum: through rhs_out every store to val (a double, which may alias it) would reload it.
   double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
   for_each_pair_of(from, u, [&](std::uint32_t i, std::uint32_t j, int uj, double gij) {
-    const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
-    if (uj >= 0 && within2 > 0.0 && dx * dx + dy * dy > within2) return;
+    if (within2 > 0.0 && uj >= 0) {
+      const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
+      if (dx * dx + dy * dy > within2) return;
+    }
     paired = true;
     val[0] += gij;
     rhs -= gij * known_pressure_drop(from, i, j);

@@ -57,9 +57,10 @@ inline double known_pressure_drop(const RowSources& from, std::uint32_t i, std::
   return roles.offset[i] - roles.offset[j] - (rho_g.x * (P.x[i] - P.x[j]) + rho_g.y * (P.y[i] - P.y[j]));
 }
 
-// Which pairs a row sums: all, or (within > 0) only those of particles closer than `within`, for the
-// sparser rows of a preconditioner (pair_pressure_system.hpp). A row left with no pair at all is the
-// identity row x_u = 0 scaled by empty_diagonal.
+// Which pairs a row sums: all, or (within > 0) of the pairs between unknowns only those of particles
+// closer than `within` (a pair to a known value adds to the diagonal alone, and stays), for the sparser
+// rows of a preconditioner (pair_pressure_system.hpp). A row left with no pair at all is the identity
+// row x_u = 0 scaled by empty_diagonal.
 struct RowPairs {
   double within = 0.0;
   double empty_diagonal = 1.0;

@@ -192,7 +192,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   // It is kept while the system has at most 10 % unknowns it did not know and converges within the
   // limits above; the panel at 2.5 mm: the solves 44 and 34 s against 58 and 60 s set up every step.
   // A is used through its action and rows only. The hierarchy is built from A's preconditioner rows
-  // (the fixed-particle solver's nearest pairs, a third of its entries) and CG runs on A's action:
+  // (the fixed-particle solver's pairs within 2.1 dx, 13 of a row's 21 entries) and CG runs on A's action:
   // hypre's copy of those rows, made at the set-up, is the one matrix held.
   LinearSolveReport solve_continued(const LinearOperator& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                                     const std::vector<int>& ids, int ids_end) override {
@@ -203,14 +203,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
     }
     kept_rows_ = 0;
     const Eigen::Index n = A.rows();
-    if (x.size() != n) x = Eigen::VectorXd::Zero(n);
-    if (n == 0 || b.norm() == 0.0) {  // the solution of an SPD system with b = 0 is 0
-      x.setZero();
-      LinearSolveReport report;
-      report.method = name();
-      report.converged = true;
-      return report;
-    }
+    if (b.norm() == 0.0) return pcg_on_kept_hierarchy(A, b, x, 0);  // x = 0, with no hierarchy to set up
     set_up_preconditioner(A);
     kept_rows_ = static_cast<int>(n);
     kept_of_unknown_.resize(static_cast<std::size_t>(n));
