@@ -354,9 +354,13 @@ class HypreAmgSolver final : public PressureLinearSolver {
     a.require(outer.size() == static_cast<std::size_t>(rows) + 1 && inner.size() == values.size() &&
                   static_cast<std::size_t>(outer.back()) == values.size(),
               "a kept AMG matrix of inconsistent sizes");
-    loaded_ = Eigen::Map<const SparseMatrixRM>(rows, rows, static_cast<Eigen::Index>(values.size()), outer.data(),
-                                               inner.data(), values.data());
-    set_up_preconditioner(CsrOperator(loaded_));
+    // A local, freed with its arrays once hypre holds its own copy: kept, it was a resumed run's second
+    // copy of the rows (at 500,000 nodes about 80 MB).
+    const SparseMatrixRM loaded = Eigen::Map<const SparseMatrixRM>(
+        rows, rows, static_cast<Eigen::Index>(values.size()), outer.data(), inner.data(), values.data());
+    for (auto* v : {&outer, &inner}) std::vector<int>().swap(*v);
+    std::vector<double>().swap(values);
+    set_up_preconditioner(CsrOperator(loaded));
     kept_rows_ = rows;
   }
 
@@ -506,7 +510,6 @@ class HypreAmgSolver final : public PressureLinearSolver {
   std::vector<int> kept_unknown_of_id_, kept_of_unknown_;
   int kept_rows_ = 0, kept_iteration_limit_ = 0;
   std::vector<double> kept_r_, kept_z_;
-  SparseMatrixRM loaded_;  // the kept hierarchy's matrix, read from a checkpoint
   HYPRE_ParCSRMatrix A_par_ = nullptr;
   HYPRE_ParVector b_par_ = nullptr, x_par_ = nullptr;
 };
