@@ -72,7 +72,7 @@ if(LCMSPH_WITH_HYPRE)
   endif()
   if(HYPRE_INCLUDE_DIR AND HYPRE_LIBRARY AND MPI_C_FOUND)
     message(STATUS "hypre: ${HYPRE_LIBRARY} (AMG linear solver on)")
-    target_include_directories(lcmsph_core PRIVATE ${HYPRE_INCLUDE_DIR})
+    target_include_directories(lcmsph_core SYSTEM PRIVATE ${HYPRE_INCLUDE_DIR})  # its internal headers do not build warning-free
     target_link_libraries(lcmsph_core PRIVATE ${HYPRE_LIBRARY} MPI::MPI_C)
     target_compile_definitions(lcmsph_core PRIVATE LCMSPH_HAVE_HYPRE)
   else()

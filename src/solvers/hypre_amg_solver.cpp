@@ -9,6 +9,7 @@
 #include <HYPRE.h>
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>  // a vector's values in place (one rank: rows 0 .. n-1, contiguous)
 #include <mpi.h>
 #include <omp.h>
 
@@ -84,13 +85,24 @@ struct HypreObjects {
   }
 };
 
-HYPRE_IJVector make_vector(int n, const int* indices, const double* values) {
+// The values of a vector on our one rank, read and written in place: copies through
+// HYPRE_IJVectorSetValues would need a row index per value and a buffer beside hypre's.
+double* local_values(HYPRE_ParVector v) {
+  return hypre_VectorData(hypre_ParVectorLocalVector(reinterpret_cast<hypre_ParVector*>(v)));
+}
+
+// `values` null: zeros.
+HYPRE_IJVector make_vector(int n, const double* values) {
   HYPRE_IJVector v = nullptr;
   HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &v);
   HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
   HYPRE_IJVectorInitialize(v);
-  HYPRE_IJVectorSetValues(v, n, indices, values);
   HYPRE_IJVectorAssemble(v);
+  HYPRE_ParVector par = nullptr;
+  HYPRE_IJVectorGetObject(v, reinterpret_cast<void**>(&par));
+  double* data = local_values(par);
+  if (values != nullptr) std::copy(values, values + n, data);
+  else std::fill(data, data + n, 0.0);
   return v;
 }
 
@@ -179,8 +191,8 @@ class HypreAmgSolver final : public PressureLinearSolver {
       return report;
     }
     const OneHypreThread one_thread;
-    HYPRE_IJVectorSetValues(last_->b, n, indices_.data(), b.data());
-    HYPRE_IJVectorSetValues(last_->x, n, indices_.data(), x.data());
+    std::copy(b.data(), b.data() + n, local_values(b_par_));
+    std::copy(x.data(), x.data() + n, local_values(x_par_));
     HYPRE_PCGSetTol(last_->pcg, tolerance);
     // no setup: the hierarchy of the last matrix
     return finish_solve(CsrOperator(matrix_->isCompressed() ? *matrix_ : compressed_), b, x, tolerance, report);
@@ -217,6 +229,14 @@ class HypreAmgSolver final : public PressureLinearSolver {
   }
 
   std::string name() const override { return "amg-pcg"; }
+  void release() override {
+    if (second_) second_->release();
+    last_.reset();
+    A_par_ = nullptr;
+    b_par_ = x_par_ = nullptr;
+    matrix_ = nullptr;
+    kept_rows_ = 0;
+  }
 
  private:
   bool kept_usable(const LinearOperator& A, const std::vector<int>& ids, int ids_end) {
@@ -235,17 +255,16 @@ class HypreAmgSolver final : public PressureLinearSolver {
   // z = M r: one V-cycle of the kept hierarchy on the unknowns it knows, the diagonal on the others.
   void apply_kept(const LinearOperator& A, const Eigen::VectorXd& r, Eigen::VectorXd& z) {
     const std::size_t n = static_cast<std::size_t>(r.size());
-    kept_r_.assign(static_cast<std::size_t>(kept_rows_), 0.0);
+    double* kept_r = local_values(b_par_);
+    double* kept_z = local_values(x_par_);
+    std::fill(kept_r, kept_r + kept_rows_, 0.0);
     for (std::size_t u = 0; u < n; ++u)
-      if (kept_of_unknown_[u] >= 0) kept_r_[static_cast<std::size_t>(kept_of_unknown_[u])] = r[static_cast<Eigen::Index>(u)];
-    kept_z_.assign(static_cast<std::size_t>(kept_rows_), 0.0);
-    HYPRE_IJVectorSetValues(last_->b, kept_rows_, indices_.data(), kept_r_.data());
-    HYPRE_IJVectorSetValues(last_->x, kept_rows_, indices_.data(), kept_z_.data());
+      if (kept_of_unknown_[u] >= 0) kept_r[kept_of_unknown_[u]] = r[static_cast<Eigen::Index>(u)];
+    std::fill(kept_z, kept_z + kept_rows_, 0.0);
     HYPRE_BoomerAMGSolve(last_->amg, A_par_, b_par_, x_par_);
-    HYPRE_IJVectorGetValues(last_->x, kept_rows_, indices_.data(), kept_z_.data());
     for (std::size_t u = 0; u < n; ++u) {
       const int k = kept_of_unknown_[u];
-      z[static_cast<Eigen::Index>(u)] = k >= 0 ? kept_z_[static_cast<std::size_t>(k)]
+      z[static_cast<Eigen::Index>(u)] = k >= 0 ? kept_z[k]
                                                : r[static_cast<Eigen::Index>(u)] / A.diagonal(static_cast<Eigen::Index>(u));
     }
   }
@@ -420,10 +439,12 @@ class HypreAmgSolver final : public PressureLinearSolver {
       if (preconditioner_rows) A.append_preconditioner_rows(first, end, lengths, columns, values);
       else A.append_rows(first, end, lengths, columns, values);
     };
-    constexpr int kBlock = 32768;
-    std::vector<int> indices(n), row_sizes, columns;
+    // Blocks of 4096 rows: their staging (each row in room of its list, then packed) is then 1-2 MB;
+    // at 32,768 rows it was 19 MB, an eighth of the panel's peak at 2 mm.
+    constexpr int kBlock = 4096;
+    std::vector<int> row_sizes, columns, rows_of_block;
     std::vector<double> values;
-    std::iota(indices.begin(), indices.end(), 0);
+    row_sizes.reserve(static_cast<std::size_t>(n));
     for (int first = 0; first < n; first += kBlock) {
       append(first, std::min(n, first + kBlock), row_sizes, columns, values);
       columns.clear();
@@ -433,7 +454,6 @@ class HypreAmgSolver final : public PressureLinearSolver {
 
     last_ = std::make_unique<HypreObjects>();
     HypreObjects& h = *last_;
-    indices_ = indices;
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &h.A);
     HYPRE_IJMatrixSetObjectType(h.A, HYPRE_PARCSR);
     HYPRE_IJMatrixSetDiagOffdSizes(h.A, row_sizes.data(), off_diagonal_sizes.data());
@@ -445,13 +465,15 @@ class HypreAmgSolver final : public PressureLinearSolver {
       columns.clear();
       values.clear();
       append(first, end, block_sizes, columns, values);
-      HYPRE_IJMatrixSetValues(h.A, end - first, block_sizes.data(), indices.data() + first, columns.data(), values.data());
+      rows_of_block.resize(static_cast<std::size_t>(end - first));
+      std::iota(rows_of_block.begin(), rows_of_block.end(), first);
+      HYPRE_IJMatrixSetValues(h.A, end - first, block_sizes.data(), rows_of_block.data(), columns.data(), values.data());
     }
     HYPRE_IJMatrixAssemble(h.A);
-    for (auto* v : {&row_sizes, &block_sizes, &columns, &off_diagonal_sizes}) std::vector<int>().swap(*v);
+    for (auto* v : {&row_sizes, &block_sizes, &columns, &off_diagonal_sizes, &rows_of_block}) std::vector<int>().swap(*v);
     std::vector<double>().swap(values);  // freed before the hierarchy is built
-    h.b = make_vector(n, indices.data(), b_in);
-    h.x = make_vector(n, indices.data(), x_in);
+    h.b = make_vector(n, b_in);
+    h.x = make_vector(n, x_in);
     HYPRE_IJMatrixGetObject(h.A, reinterpret_cast<void**>(&A_par_));
     HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&b_par_));
     HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&x_par_));
@@ -477,8 +499,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
   // object, whose three work vectors would be unused); b and x are the V-cycle's.
   void set_up_preconditioner(const LinearOperator& A) {
     const OneHypreThread one_thread;
-    kept_z_.assign(static_cast<std::size_t>(A.rows()), 0.0);
-    make_hypre_system(A, true, kept_z_.data(), kept_z_.data());
+    make_hypre_system(A, true, nullptr, nullptr);
     matrix_ = nullptr;  // no solve_again on these rows
     HYPRE_BoomerAMGSetup(last_->amg, A_par_, b_par_, x_par_);
   }
@@ -491,7 +512,7 @@ class HypreAmgSolver final : public PressureLinearSolver {
     HYPRE_Int iterations = 0;
     HYPRE_PCGGetNumIterations(last_->pcg, &iterations);
     const int n = static_cast<int>(b.size());
-    HYPRE_IJVectorGetValues(last_->x, n, indices_.data(), x.data());
+    std::copy(local_values(x_par_), local_values(x_par_) + n, x.data());
     report.iterations = iterations;
     report.relative_residual = relative_residual(A, b, x);
     report.converged = std::isfinite(report.relative_residual) && report.relative_residual <= tolerance;
@@ -504,12 +525,10 @@ class HypreAmgSolver final : public PressureLinearSolver {
   std::unique_ptr<HypreObjects> last_;
   const SparseMatrixRM* matrix_ = nullptr;
   SparseMatrixRM compressed_;
-  std::vector<int> indices_;
   // solve_continued's kept hierarchy (that of last_): its unknown for each id, its size, and the
-  // iterations beyond which it is set up again; scratch of its V-cycles.
+  // iterations beyond which it is set up again (its V-cycles work in b_par_ and x_par_).
   std::vector<int> kept_unknown_of_id_, kept_of_unknown_;
   int kept_rows_ = 0, kept_iteration_limit_ = 0;
-  std::vector<double> kept_r_, kept_z_;
   HYPRE_ParCSRMatrix A_par_ = nullptr;
   HYPRE_ParVector b_par_ = nullptr, x_par_ = nullptr;
 };

@@ -70,6 +70,11 @@ class EigenCgSolver final : public PressureLinearSolver {
   }
 
   std::string name() const override { return "cg+ic"; }
+  void release() override {
+    zero_fill_ = ZeroFillCholesky();
+    shifted_.reset();
+    matrix_ = nullptr;
+  }
 
  private:
   // Checks the sizes, sizes the warm start and computes the incomplete factor of A.
@@ -78,7 +83,10 @@ class EigenCgSolver final : public PressureLinearSolver {
       throw std::invalid_argument("linear solve: A must be square and b the size of A");
     if (x.size() != A.rows()) x = Eigen::VectorXd::Zero(A.rows());
     zero_fill_.compute(A);
-    if (zero_fill_.info() != Eigen::Success) shifted_.compute(A);
+    if (zero_fill_.info() != Eigen::Success) {
+      if (!shifted_) shifted_ = std::make_unique<ShiftedCholesky>();
+      shifted_->compute(A);
+    }
     matrix_ = &A;
   }
 
@@ -87,7 +95,7 @@ class EigenCgSolver final : public PressureLinearSolver {
   // restart from the current x (at most twice) closes that gap. Const, so that two can run at once.
   LinearSolveReport iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) const {
     return zero_fill_.info() == Eigen::Success ? iterate(b, x, tolerance, zero_fill_)
-                                               : iterate(b, x, tolerance, shifted_);
+                                               : iterate(b, x, tolerance, *shifted_);
   }
 
   template <class Factor>
@@ -124,7 +132,7 @@ class EigenCgSolver final : public PressureLinearSolver {
   using ShiftedCholesky = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>;
   double tolerance_;
   ZeroFillCholesky zero_fill_;              // the incomplete factor of the last matrix,
-  ShiftedCholesky shifted_;                 // or this one where IC(0) broke down
+  std::unique_ptr<ShiftedCholesky> shifted_;  // or this one where IC(0) broke down
   const SparseMatrixRM* matrix_ = nullptr;  // the last matrix (the caller's)
 };
 
@@ -159,8 +167,12 @@ class AutomaticSolver final : public PressureLinearSolver {
 
  private:
   PressureLinearSolver& pick(const SparseMatrixRM& A) { return pick(A.rows()); }
+  // The one not picked gives back what it kept (the last small system's factor stayed beside the AMG
+  // hierarchy for the rest of a large run: 3.7 MB).
   PressureLinearSolver& pick(Eigen::Index rows) {
-    last_ = static_cast<std::size_t>(rows) > automatic_amg_threshold ? large_.get() : small_.get();
+    PressureLinearSolver* chosen = static_cast<std::size_t>(rows) > automatic_amg_threshold ? large_.get() : small_.get();
+    if (last_ != nullptr && last_ != chosen) last_->release();
+    last_ = chosen;
     return *last_;
   }
   std::unique_ptr<PressureLinearSolver> small_, large_;

@@ -54,6 +54,9 @@ class PressureLinearSolver {       // one per simulation; not thread-safe; no gl
     return solve(A.matrix(), b, x);
   }
   virtual std::string name() const = 0;
+  // Frees what it keeps for solve_again and solve_continued (a factor, a hierarchy), as when another
+  // solver takes over: its next solve starts afresh.
+  virtual void release() {}
   // Checkpoints: what a later solve depends on (solve_continued's kept preconditioner); nothing for a
   // solver whose every solve starts afresh.
   virtual void serialise(StateArchive& a) { (void)a; }
