@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "physics/directional_mobility.hpp"
 #include "physics/pressure_rows.hpp"
@@ -134,6 +135,26 @@ void pair_conductances(const Particles& P, const NeighbourLists& lists, const Ke
                        const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
                        PairConductances& g) {
   conductances_of(P, lists, KernelAtDistance{kernel}, mobility, directional, moment, volume, kappa, g);
+}
+
+void drop_pairs_without_conductance(NeighbourLists& lists, PairConductances& g) {
+  if (g.size() != lists.indices.size()) throw std::invalid_argument("drop_pairs_without_conductance: g is not aligned with the lists");
+  std::size_t kept = 0;
+  std::uint32_t first = 0;
+  for (std::size_t i = 0; i + 1 < lists.offsets.size(); ++i) {
+    const std::uint32_t end = lists.offsets[i + 1];
+    for (std::uint32_t k = first; k < end; ++k)
+      if (g[k] != 0.0f) {
+        lists.indices[kept] = lists.indices[k];
+        g[kept++] = g[k];
+      }
+    first = end;
+    lists.offsets[i + 1] = static_cast<std::uint32_t>(kept);
+  }
+  lists.indices.resize(kept);
+  lists.indices.shrink_to_fit();
+  g.resize(kept);
+  g.shrink_to_fit();
 }
 
 void spacing_moments(const Particles& P, const NeighbourLists& lists, const PairKernels& K,

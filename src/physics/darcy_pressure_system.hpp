@@ -82,6 +82,13 @@ void pair_conductances(const Particles& particles, const NeighbourLists& lists, 
                        const std::vector<Tensor2>& moment, const std::vector<double>& volume, double kappa,
                        PairConductances& g);
 
+// Removes the list entries of conductance 0 with their conductances, in place, keeping the order of
+// the others: for a solver that reads its pairs only through g (the fixed-particle Darcy solver). With
+// the quartic kernel at h = 1.5 dx the lattice's diagonal pairs at 2 sqrt(2) dx lie in its clipped tail
+// (dW/dr > 0 for 1.8 h < r < 2 h) and those at 3 dx on the support's edge: 8 of an interior node's 28
+// entries, over a quarter of the largest arrays.
+void drop_pairs_without_conductance(NeighbourLists& lists, PairConductances& g);
+
 // The second moment of the isotropic Laplacian's weights about each resin particle, in units of the
 // lattice's, M_i = kappa sum_j V_j max(0, -W'/r) r_ij (x) r_ij over its whole list (the identity on the
 // lattice of spacing dx; the identity for the other kinds). Where the preform's porosity varies the

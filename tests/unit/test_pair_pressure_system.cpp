@@ -142,4 +142,36 @@ TEST(PairPressureSystem, AmgOnThePreconditionerRowsSolvesTheWholeSystem) {
   EXPECT_LE(iterations[1], 2 * iterations[0]);
 }
 
+// The lists without the pairs of conductance 0: an interior node keeps the 20 pairs of the quartic's
+// positive weights (the search's 28: its 4 diagonal pairs at 2 sqrt(2) dx are in the clipped tail, the
+// 4 at 3 dx on the support's edge), each row the same nonzero entries, and A x the same bits.
+TEST(PairPressureSystem, PairsWithoutConductanceLeaveTheListsAndNothingElseChanges) {
+  const LatticeSystem full = lattice_system();
+  LatticeSystem dropped = lattice_system();
+  drop_pairs_without_conductance(dropped.lists, dropped.g);
+  const std::size_t interior = static_cast<std::size_t>(kSide / 2 * kSide + kSide / 2);
+  EXPECT_EQ(full.lists.count(interior), 28u);
+  EXPECT_EQ(dropped.lists.count(interior), 20u);
+  ASSERT_EQ(dropped.g.size(), dropped.lists.indices.size());
+  for (float g : dropped.g) ASSERT_NE(g, 0.0f);
+  std::size_t nonzero = 0;
+  for (float g : full.g) nonzero += g != 0.0f;
+  EXPECT_EQ(dropped.g.size(), nonzero);
+  PairPressureSystem a, b;
+  Eigen::VectorXd rhs_a, rhs_b;
+  a.prepare(full.P, full.lists, full.g, full.roles, Vec2{0.0, -9.81 * kRho}, rhs_a);
+  b.prepare(dropped.P, dropped.lists, dropped.g, dropped.roles, Vec2{0.0, -9.81 * kRho}, rhs_b);
+  EXPECT_EQ(rhs_a, rhs_b);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(a.rows(), 1.0, 2.0);
+  Eigen::VectorXd ya, yb;
+  a.apply(x, ya);
+  b.apply(x, yb);
+  EXPECT_EQ(ya, yb);
+  SparseMatrixRM rows_a = rows_of(a, false), rows_b = rows_of(b, false);
+  rows_a.prune(0.0);
+  rows_b.prune(0.0);
+  EXPECT_EQ(rows_a.nonZeros(), rows_b.nonZeros());
+  EXPECT_EQ((SparseMatrixRM(rows_a - rows_b)).norm(), 0.0);
+}
+
 }  // namespace
