@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -15,16 +16,16 @@ namespace {
 constexpr std::size_t kMaxHistory = 400;  // area samples kept per dry spot (thinned by halves beyond)
 }
 
-DrySpotTracker::DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double dx, double min_area)
-    : nodes_(nodes), neighbours_(4 * nodes.size(), -1), cell_(dx * dx), min_area_(min_area),
-      spot_of_node_(nodes.size(), -1) {
+DrySpotTracker::DrySpotTracker(const Mold& mold, const FillTimeMap& map, double dx, double min_area)
+    : node_count_(map.size()), neighbours_(4 * map.size(), -1), cell_(dx * dx), min_area_(min_area),
+      spot_of_node_(map.size(), -1) {
   std::map<std::pair<long, long>, int> index;
   auto key = [dx](Vec2 p) { return std::pair<long, long>{std::lround(p.x / dx - 0.5), std::lround(p.y / dx - 0.5)}; };
-  for (std::size_t k = 0; k < nodes_.size(); ++k) index[key(nodes_[k])] = static_cast<int>(k);
+  for (std::size_t k = 0; k < node_count_; ++k) index[key(map.node(k))] = static_cast<int>(k);
   const Vec2 step[4] = {{dx, 0.0}, {-dx, 0.0}, {0.0, dx}, {0.0, -dx}};
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+  for (std::size_t k = 0; k < node_count_; ++k) {
     for (int d = 0; d < 4; ++d) {
-      const Vec2 q = nodes_[k] + step[d];
+      const Vec2 q = map.node(k) + step[d];
       const auto found = index.find(key(q));
       int& neighbour = neighbours_[4 * k + static_cast<std::size_t>(d)];
       if (found != index.end()) neighbour = found->second;
@@ -47,9 +48,11 @@ struct DrySpotTracker::Seen {
   }
 };
 
-void DrySpotTracker::update(const std::vector<double>& fill_times, double time, const TrappedAir& air,
+void DrySpotTracker::update(const FillTimeMap& map, double time, const TrappedAir& air,
                             const std::vector<VentRecord>& vents) {
-  const std::size_t n = nodes_.size();
+  if (map.size() != node_count_) throw std::invalid_argument("DrySpotTracker::update: not the fill map it was made for");
+  const std::vector<double>& fill_times = map.fill_times();
+  const std::size_t n = node_count_;
   Seen seen{std::vector<int>(n, -1), std::vector<char>(spots_.size(), 0), std::vector<double>(spots_.size(), 0.0),
             std::vector<std::set<int>>(spots_.size())};
   std::vector<int> region(n, -1);
@@ -62,7 +65,7 @@ void DrySpotTracker::update(const std::vector<double>& fill_times, double time, 
     int id = spot_continued_by(members);
     if (id < 0 && static_cast<double>(members.size()) * cell_ < min_area_) continue;  // a gap in the resin
     if (id < 0) {
-      id = new_spot(members, time);
+      id = new_spot(members, time, map);
       seen.add_spot();
     }
     const auto spot = static_cast<std::size_t>(id);
@@ -70,12 +73,12 @@ void DrySpotTracker::update(const std::vector<double>& fill_times, double time, 
     seen.area[spot] += static_cast<double>(members.size()) * cell_;
     for (std::size_t k : members) {
       seen.spot_of_node[k] = id;
-      if (const int b = air.body_at(nodes_[k]); b >= 0) seen.bodies[spot].insert(b);
+      if (const int b = air.body_at(map.node(k)); b >= 0) seen.bodies[spot].insert(b);
     }
   }
   for (std::size_t id = 0; id < spots_.size(); ++id)
     if (seen.present[id]) record_air(spots_[id], time, seen.area[id], seen.bodies[id], air);
-  outline(seen, air);
+  outline(seen, air, map);
   // Spots with no region left are filled.
   for (std::size_t id = 0; id < spots_.size(); ++id) {
     Spot& s = spots_[id];
@@ -123,11 +126,11 @@ int DrySpotTracker::spot_continued_by(const std::vector<std::size_t>& members) c
   return id;
 }
 
-int DrySpotTracker::new_spot(const std::vector<std::size_t>& members, double time) {
+int DrySpotTracker::new_spot(const std::vector<std::size_t>& members, double time, const FillTimeMap& map) {
   Spot& s = spots_.emplace_back();
   s.formed = time;
   Vec2 sum{0.0, 0.0};
-  for (std::size_t k : members) sum = sum + nodes_[k];
+  for (std::size_t k : members) sum = sum + map.node(k);
   s.centroid = (1.0 / static_cast<double>(members.size())) * sum;  // where it was trapped
   return static_cast<int>(spots_.size() - 1);
 }
@@ -161,13 +164,13 @@ void DrySpotTracker::record_air(Spot& s, double time, double unwetted_area, cons
 }
 
 // The outlines: the spot's air where the solver holds it, its never-wetted nodes otherwise.
-void DrySpotTracker::outline(const Seen& seen, const TrappedAir& air) {
+void DrySpotTracker::outline(const Seen& seen, const TrappedAir& air, const FillTimeMap& map) {
   std::map<int, int> spot_of_body;
   for (std::size_t id = 0; id < spots_.size(); ++id)
     for (int b : seen.bodies[id]) spot_of_body[b] = static_cast<int>(id);
-  outline_of_node_.assign(nodes_.size(), -1);
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const int b = air.body_at(nodes_[k]);
+  outline_of_node_.assign(node_count_, -1);
+  for (std::size_t k = 0; k < node_count_; ++k) {
+    const int b = air.body_at(map.node(k));
     if (const auto found = spot_of_body.find(b); b >= 0 && found != spot_of_body.end()) outline_of_node_[k] = found->second;
     else if (const int id = seen.spot_of_node[k]; id >= 0 && seen.bodies[static_cast<std::size_t>(id)].empty())
       outline_of_node_[k] = id;
@@ -194,10 +197,10 @@ nlohmann::json DrySpotTracker::summary_json() const {
   return out;
 }
 
-void DrySpotTracker::write_csv(const std::filesystem::path& file) const {
+void DrySpotTracker::write_csv(const std::filesystem::path& file, const FillTimeMap& map) const {
   std::string text = "x_m,y_m,spot\n";
   for (std::size_t k = 0; k < outline_of_node_.size(); ++k)
-    if (outline_of_node_[k] >= 0) text += fmt::format("{},{},{}\n", nodes_[k].x, nodes_[k].y, outline_of_node_[k]);
+    if (outline_of_node_[k] >= 0) text += fmt::format("{},{},{}\n", map.node(k).x, map.node(k).y, outline_of_node_[k]);
   write_file_atomically(file, text);
 }
 
@@ -208,7 +211,7 @@ void DrySpotTracker::serialise(StateArchive& a) {
       archive.value(*v);
     archive.values(s.history);
   });
-  a.values(spot_of_node_, nodes_.size(), "another cavity's node count");
+  a.values(spot_of_node_, node_count_, "another cavity's node count");
 }
 
 }  // namespace lcmsph

@@ -19,6 +19,7 @@
 #include "common/state_stream.hpp"
 #include "boundary/vent_outflow.hpp"
 #include "geometry/mold.hpp"
+#include "output/fill_time_map.hpp"
 #include "common/vec2.hpp"
 
 namespace lcmsph {
@@ -28,13 +29,13 @@ class DrySpotTracker {
   // A region smaller than `min_area` is a gap in the resin (the particles' disorder leaves single nodes
   // below half occupancy for a while), not trapped air: the kernel's support disc, pi (2h)^2, as the
   // Darcy solver's ghosts tell gaps from air (boundary/darcy_ghosts.hpp).
-  DrySpotTracker(const Mold& mold, const std::vector<Vec2>& nodes, double spacing, double min_area);
+  DrySpotTracker(const Mold& mold, const FillTimeMap& map, double spacing, double min_area);
 
-  // `fill_times` per node (NaN: not wetted), after the fill map's update at `time`; `air` the solver's
+  // From `map` (the one it was made for: its nodes are read from it, not copied) after its update at
+  // `time`, its times per node (NaN: not wetted); `air` the solver's
   // trapped air, whose pressure each spot takes (the mean over its nodes); `vents` which vents are still
   // open (a region next to a closed vent only is cut off).
-  void update(const std::vector<double>& fill_times, double time, const TrappedAir& air,
-              const std::vector<VentRecord>& vents);
+  void update(const FillTimeMap& map, double time, const TrappedAir& air, const std::vector<VentRecord>& vents);
   std::size_t count() const { return spots_.size(); }
   // [{"formed_s", "centroid_m": [x, y], "area_m2" (now), "max_area_m2", "filled_s" (null while it
   //   lasts), "pressure_pa" (of its air now, relative to ambient), "area_history": [[t, A], ...],
@@ -44,7 +45,7 @@ class DrySpotTracker {
   // dry_spots.csv: "x_m,y_m,spot" for the nodes of each spot at the last update (its air's nodes where
   // the solver holds its air, its never-wetted nodes otherwise; spot = its index in summary_json()), so
   // that the figures can draw each spot's outline.
-  void write_csv(const std::filesystem::path& file) const;
+  void write_csv(const std::filesystem::path& file, const FillTimeMap& map) const;
 
   void serialise(StateArchive& a);
 
@@ -61,11 +62,11 @@ class DrySpotTracker {
                                           std::vector<int>& region, const std::vector<VentRecord>& vents,
                                           bool& vented) const;
   int spot_continued_by(const std::vector<std::size_t>& members) const;
-  int new_spot(const std::vector<std::size_t>& members, double time);
+  int new_spot(const std::vector<std::size_t>& members, double time, const FillTimeMap& map);
   static void record_air(Spot& s, double time, double unwetted_area, const std::set<int>& bodies, const TrappedAir& air);
-  void outline(const Seen& seen, const TrappedAir& air);
+  void outline(const Seen& seen, const TrappedAir& air, const FillTimeMap& map);
 
-  std::vector<Vec2> nodes_;
+  std::size_t node_count_ = 0;
   std::vector<int> neighbours_;   // 4 per node, -1 where there is none, -2 - v where vent v is
   double cell_ = 0.0, min_area_ = 0.0;
   std::vector<Spot> spots_;

@@ -58,7 +58,7 @@ RunRecorder::RunRecorder(const Case& c, const std::filesystem::path& dir, const 
     : case_(c), dir_(dir), series_(open_series(c, dir, resuming)),
       fill_map_(run.mold(), make_lattice(run.mold(), run.model().spacing)),
       sensors_(c.sensors, dir, run.model().spacing, resuming),
-      dry_spots_(run.mold(), fill_map_.nodes(), run.model().spacing,
+      dry_spots_(run.mold(), fill_map_, run.model().spacing,
                  3.14159265358979323846 * run.kernel_support() * run.kernel_support()) {
   if (c.output.snapshots) {
     create_output_directory(dir / "particles");
@@ -101,7 +101,7 @@ void RunRecorder::snapshot(const RunView& run) {
 
 void RunRecorder::finish() {
   fill_map_.write_csv(dir_ / "fill_time.csv");
-  if (dry_spots_.count() > 0) dry_spots_.write_csv(dir_ / "dry_spots.csv");
+  if (dry_spots_.count() > 0) dry_spots_.write_csv(dir_ / "dry_spots.csv", fill_map_);
   series_.finish();
   sensors_.finish();
 }

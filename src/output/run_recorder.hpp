@@ -33,7 +33,7 @@ class RunRecorder {
   void sample(const RunView& run);
   void track_fill(const RunView& run) {
     fill_map_.update(run.particles(), run.time());
-    dry_spots_.update(fill_map_.fill_times(), run.time(), run.trapped_air(), run.vent_records());
+    dry_spots_.update(fill_map_, run.time(), run.trapped_air(), run.vent_records());
   }
   void track_sensors(const RunView& run) { sensors_.track(run); }  // every step
   void snapshot(const RunView& run);

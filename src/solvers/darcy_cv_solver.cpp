@@ -143,6 +143,7 @@ void DarcyCvSolver::build_operator() {
   for (auto* v : {&preform_fields_.mobility_tensor, &preform_fields_.resistance}) std::vector<Tensor2>().swap(*v);
   std::vector<double>().swap(preform_fields_.mobility);
   gates_.cut_pairs_outside_gates(P, lists_, conductance_);
+  drop_pairs_without_conductance(lists_, conductance_);  // 8 of an interior node's 28 (the quartic's tail)
   filled_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) filled_[i] = P.tag[i] == kCavityNodeTag && fill_[i] >= kFullNode;
   inflow_.assign(n, 0.0);
@@ -159,8 +160,7 @@ void DarcyCvSolver::find_vent_mirrors() {
   std::unordered_map<std::int64_t, std::int32_t> cavity_node;
   for (std::size_t i = 0; i < n; ++i)
     if (P.tag[i] == kCavityNodeTag) cavity_node.emplace(lattice_key(P.x[i], P.y[i], inv_dx), static_cast<std::int32_t>(i));
-  vent_mirror_.assign(n, -1);
-  vent_mirror_ratio_.assign(n, 0.0);
+  vent_mirrors_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_ambient_node(i)) continue;
     const Opening& vent = mold_.vents()[static_cast<std::size_t>(P.tag[i])];
@@ -173,8 +173,7 @@ void DarcyCvSolver::find_vent_mirrors() {
     const auto r = static_cast<std::size_t>(found->second);
     const double mirror_depth = dot(Vec2{P.x[r], P.y[r]} - vent.from, vent.inward_normal);
     if (!(mirror_depth > 0.0)) continue;
-    vent_mirror_[i] = found->second;
-    vent_mirror_ratio_[i] = depth / mirror_depth;
+    vent_mirrors_.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(r), depth / mirror_depth});
   }
 }
 
@@ -279,7 +278,14 @@ nlohmann::json DarcyCvSolver::summary_json() const {
 
 void DarcyCvSolver::serialise(StateArchive& a) {
   a.section("darcy_cv");
-  particles_.serialise(a);
+  // A fallback (the run's last sound state, kept after every step) holds of the particles only their
+  // pressures: where the nodes sit and what they are stay with the layout (the run loop keeps a new
+  // fallback when a vent closes and re-lays them), and loading derives the rest (build_operator,
+  // show_fill) as it does for a checkpoint. The whole particles were 61 of its 83 bytes a node.
+  std::uint8_t whole_particles = a.loading() ? 0 : a.for_checkpoint();
+  a.value(whole_particles);
+  if (whole_particles != 0) particles_.serialise(a);
+  else a.values(particles_.p, particles_.size(), "a fallback state of another particle layout");
   a.values(fill_, particles_.size(), "fill fractions of another particle count");
   gates_.serialise(a);
   a.value(totals_);

@@ -88,10 +88,14 @@ class DarcyCvSolver final : public SolverCore {
   std::vector<ShareBy> front_share_;
   std::vector<double> pressure_gradient_;  // |grad p| of the last step at the nodes holding resin
   std::vector<std::uint8_t> filled_;   // per particle: a cavity node with f = 1
-  // Per ambient node behind a vent: the cavity node nearest its mirror image across the vent line (or
-  // -1), and the ratio of their depths, s_ambient / s_mirror.
-  std::vector<std::int32_t> vent_mirror_;
-  std::vector<double> vent_mirror_ratio_;
+  // Each ambient node behind a vent with a cavity node at its mirror image across the vent line: the
+  // two, and the ratio of their depths, s_ambient / s_mirror (a list: per particle it was 12 bytes a
+  // node for the few behind the vents).
+  struct VentMirror {
+    std::uint32_t ambient, mirror;
+    double ratio;
+  };
+  std::vector<VentMirror> vent_mirrors_;
   std::vector<int> body_unknown_;
   std::size_t first_body_unknown_ = 0;  // this step's unknowns from here on are bodies of trapped air
   PressureRoles roles_;

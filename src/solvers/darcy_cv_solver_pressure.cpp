@@ -60,13 +60,13 @@ void DarcyCvSolver::assign_roles() {
       // along the flow: its pressure continues the field from there (the last step's gradient). At p_c
       // itself the gate pressure of a 1D strip rose in steps, a node at a time, dx / 2 low on average.
       if (fill_[i] > 0.0) roles_.offset[i] += (fill_[i] - 0.5) * model.spacing * pressure_gradient_[i];
-    } else if (vent_mirror_[i] >= 0 && filled_[static_cast<std::size_t>(vent_mirror_[i])]) {
-      // Behind a vent the resin has reached, the field continues through the line, where p = 0: the
-      // mirror node's last pressure, its sign turned, scaled by the depths (p = 0 on the ambient nodes
-      // themselves would put the isobar about a spacing behind the line and hold back the outflow).
-      roles_.offset[i] = -vent_mirror_ratio_[i] * P.p[static_cast<std::size_t>(vent_mirror_[i])];
     }
   }
+  // Behind a vent the resin has reached, the field continues through the line, where p = 0: the mirror
+  // node's last pressure, its sign turned, scaled by the depths (p = 0 on the ambient nodes themselves
+  // would put the isobar about a spacing behind the line and hold back the outflow).
+  for (const VentMirror& v : vent_mirrors_)
+    if (filled_[v.mirror]) roles_.offset[v.ambient] = -v.ratio * P.p[v.mirror];
   tie_dry_nodes_to_trapped_air();
 }
 

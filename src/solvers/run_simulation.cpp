@@ -1,6 +1,7 @@
 #include "solvers/run_simulation.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -96,6 +97,13 @@ void checkpoint_header(StateArchive& a, const Case& c) {
                "same bits on 1 and 2 threads: tests/cli/test_determinism.cpp)\n", threads, omp_get_max_threads());
 }
 
+// The process's peak resident memory so far (getrusage; Linux gives it in KiB): with one run in the
+// process, the run's. 0 where it cannot be read.
+long long peak_resident_bytes() {
+  rusage usage{};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? 1024LL * usage.ru_maxrss : 0;
+}
+
 nlohmann::json derived_json(const FillSolver& solver, double wall_s, double particle_steps) {
   const DerivedParameters& d = solver.derived();
   return {
@@ -107,6 +115,7 @@ nlohmann::json derived_json(const FillSolver& solver, double wall_s, double part
       {"particle_steps", particle_steps},  // sum over steps of all particles (resin, wall, gate buffer)
       {"particle_steps_per_s", wall_s > 0 ? particle_steps / wall_s : 0.0},
       {"final_time_s", solver.time()},
+      {"peak_rss_bytes", peak_resident_bytes()},
   };
 }
 
@@ -212,7 +221,11 @@ class RunLoop {
       const bool shut = spec.close_at ? solver_.time() >= *spec.close_at
                         : spec.close_when == kVentArrival ? !std::isnan(records[v].arrival)
                                                           : !std::isnan(recorder_.sensors().first_wet(spec.close_when));
-      if (shut) solver_.close_vent(v);
+      if (!shut) continue;
+      solver_.close_vent(v);
+      // The last sound state with the vent closed: a solver's fallback may hold only what changes
+      // within one layout of its particles (the fixed-particle Darcy solver's does).
+      keep_fallback_state(solver_, loop_.last_good);
     }
   }
 
@@ -238,7 +251,7 @@ class RunLoop {
     const double cell = solver_.model().spacing * solver_.model().spacing;
     if (solver_.filled_fraction() >= 1.0 - 0.5 * cell / solver_.derived().cavity_area) return true;
     const FillTimeMap& map = recorder_.fill_map();
-    return map.wetted_nodes() == map.nodes().size();
+    return map.wetted_nodes() == map.size();
   }
 
   std::string sealed_message(const GateSpec& gate, const std::string& what) const {

@@ -24,7 +24,7 @@ using lcmsph_cli_test::TempDir;
 
 nlohmann::json summary_without_clock(const fs::path& dir) {
   nlohmann::json s = nlohmann::json::parse(read_text(dir / "summary.json"));
-  for (const char* key : {"wall_s", "particle_steps_per_s", "phase_wall_s", "threads"}) s.erase(key);
+  for (const char* key : {"wall_s", "particle_steps_per_s", "peak_rss_bytes", "phase_wall_s", "threads"}) s.erase(key);
   return s;
 }
 

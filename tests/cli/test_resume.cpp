@@ -97,7 +97,7 @@ int run_until_checkpoint(pid_t pid, const fs::path& dir, long long after_step, d
 
 nlohmann::json summary_without_clock(const fs::path& dir) {
   nlohmann::json s = nlohmann::json::parse(read_text(dir / "summary.json"));
-  for (const char* key : {"wall_s", "particle_steps_per_s", "phase_wall_s", "threads", "resumes"}) s.erase(key);
+  for (const char* key : {"wall_s", "particle_steps_per_s", "peak_rss_bytes", "phase_wall_s", "threads", "resumes"}) s.erase(key);
   return s;
 }
 

@@ -30,7 +30,7 @@ void add_resin(Particles& P, Vec2 x) {
 TEST(FillTimeMap, HasOneNodePerCavityNodeAndNoneWettedAtFirst) {
   const Mold mold = square_mold();
   FillTimeMap map(mold, make_lattice(mold, kDx));
-  EXPECT_EQ(map.nodes().size(), 100u);
+  EXPECT_EQ(map.size(), 100u);
   EXPECT_EQ(map.wetted_nodes(), 0u);
   for (double t : map.fill_times()) EXPECT_TRUE(std::isnan(t));
 }
@@ -48,8 +48,8 @@ TEST(FillTimeMap, CrossingTimeIsInterpolatedBetweenUpdates) {
   P.push_back(lattice.node(5, 5).x, lattice.node(5, 5).y, 0, 0, 1000.0, 1e-3, ParticleKind::wall, -1);
   map.update(P, 2.0);
   EXPECT_EQ(map.wetted_nodes(), 10u);
-  for (std::size_t k = 0; k < map.nodes().size(); ++k) {
-    if (std::abs(map.nodes()[k].x - lattice.node(0, 0).x) < 1e-12) EXPECT_DOUBLE_EQ(map.fill_times()[k], 1.5);
+  for (std::size_t k = 0; k < map.size(); ++k) {
+    if (std::abs(map.node(k).x - lattice.node(0, 0).x) < 1e-12) EXPECT_DOUBLE_EQ(map.fill_times()[k], 1.5);
     else EXPECT_TRUE(std::isnan(map.fill_times()[k]));
   }
   // A particle 0.3 dx right of node (1, 3) gives it occupancy 0.7 (wetted, crossing at 5/7 of the
@@ -58,8 +58,8 @@ TEST(FillTimeMap, CrossingTimeIsInterpolatedBetweenUpdates) {
   map.update(P, 3.0);
   map.update(P, 4.0);
   EXPECT_EQ(map.wetted_nodes(), 11u);
-  for (std::size_t k = 0; k < map.nodes().size(); ++k)
-    if (norm(map.nodes()[k] - lattice.node(1, 3)) < 1e-12) { EXPECT_NEAR(map.fill_times()[k], 2.0 + 5.0 / 7.0, 1e-12); }
+  for (std::size_t k = 0; k < map.size(); ++k)
+    if (norm(map.node(k) - lattice.node(1, 3)) < 1e-12) { EXPECT_NEAR(map.fill_times()[k], 2.0 + 5.0 / 7.0, 1e-12); }
 }
 
 TEST(FillTimeMap, WritesOneCsvRowPerNodeWithNanForDryNodes) {

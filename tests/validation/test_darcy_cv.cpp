@@ -191,16 +191,16 @@ TEST(DarcyCvCase1, GatePressureAndFillTimesMatchTheFiniteVolumeOracle) {
   fv.run_until(s.time());
   std::vector<double> differences;
   const auto& cells = fv.cells();
-  for (std::size_t a = 0; a < map.nodes().size(); ++a) {
+  for (std::size_t a = 0; a < map.size(); ++a) {
     const double ts = map.fill_times()[a];
     if (std::isnan(ts)) continue;
     for (std::size_t b = 0; b < cells.size(); ++b) {
-      if (std::abs(cells[b].x - map.nodes()[a].x) > 1e-9 || std::abs(cells[b].y - map.nodes()[a].y) > 1e-9) continue;
+      if (std::abs(cells[b].x - map.node(a).x) > 1e-9 || std::abs(cells[b].y - map.node(a).y) > 1e-9) continue;
       if (!std::isnan(fv.fill_times()[b])) differences.push_back(std::abs(ts - fv.fill_times()[b]));
       break;
     }
   }
-  ASSERT_GT(differences.size(), map.nodes().size() / 2);
+  ASSERT_GT(differences.size(), map.size() / 2);
   std::sort(differences.begin(), differences.end());
   double mean = 0.0;
   for (double d : differences) mean += d / differences.size();
