@@ -22,6 +22,9 @@ void PairPressureSystem::prepare(const Particles& P, const NeighbourLists& lists
   const std::size_t m = roles.unknowns;
   diagonal_.resize(static_cast<Eigen::Index>(m));
   b.resize(static_cast<Eigen::Index>(m));
+  // Sized here, on the calling thread: a worker's allocation stays in its own malloc arena once freed
+  // (see find_neighbours).
+  slots_.resize(static_cast<std::size_t>(threads_));
   for (std::vector<int>& slot : slots_) slot.assign(m, -1);
   // The diagonal and b of build_row: every pair of u's particles to another unknown or to a known
   // value adds g to the diagonal and g (known offsets and gravity) to b.

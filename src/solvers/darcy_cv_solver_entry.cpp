@@ -33,10 +33,10 @@ const SolverEntry& darcy_cv_solver_entry() {
     e.kind = SolverKind::darcy_cv;
     e.description = "darcy_cv (Darcy on fixed particles: a fill fraction per node, one pressure solve per step)";
     // Every node is a particle from the start. Measured (docs/performance.md): 0.48 us per node-step at
-    // 3,300 nodes, 0.65 at 42,000 and 0.67 at 130,000; peak memory 166-180 MB at 130,000 nodes and
-    // 588 MB at 510,000 (1.15 kB each).
+    // 3,300 nodes, 0.65 at 42,000 and 0.67 at 130,000; peak memory 133 MB at 130,000 nodes and 485 MB
+    // at 510,000 (0.95 kB each).
     e.cost.fixed_particles = true;
-    e.cost.bytes_per_particle = 1200.0;
+    e.cost.bytes_per_particle = 1000.0;
     e.cost.seconds_per_particle_step = [](double n) { return 0.48e-6 * std::pow(std::max(n, 1000.0) / 3300.0, 0.09); };
     // The front moves C h a step at its fastest and crosses the flow length L over the fill: about
     // 1.2 L / (C h) steps (case 1: 144 at 1 mm, 1.3 L / (C h); the panel at 2 mm: 1,346, 1.0), a fill

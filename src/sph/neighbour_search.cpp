@@ -124,19 +124,18 @@ NeighbourLists find_neighbours(const std::vector<double>& x, const std::vector<d
 
   // One sweep: each thread lists its contiguous block of particles into its own buffer (a static
   // schedule gives thread t the t-th block), then the buffers are copied into place in thread order.
-  std::vector<IndexBuffer> found;
-  std::vector<std::size_t> found_size;
+  // The buffers are taken here, on the calling thread: taken inside the region, a worker's came from
+  // its own malloc arena and stayed there once freed (glibc does not trim it with the settings hypre's
+  // SuperLU_dist makes), 10 MB of the panel's resident size at 2 mm that no later allocation reused.
+  const int threads = omp_get_max_threads();
+  std::vector<IndexBuffer> found(static_cast<std::size_t>(threads));
+  std::vector<std::size_t> found_size(found.size(), 0);
+  for (IndexBuffer& buffer : found) buffer.ensure(n / found.size() * 40 + 64, 0);
   const std::uint8_t* group = options.group.empty() ? nullptr : options.group.data();
-#pragma omp parallel
+#pragma omp parallel num_threads(threads)
   {
-#pragma omp single
-    {
-      found.resize(static_cast<std::size_t>(omp_get_num_threads()));
-      found_size.assign(found.size(), 0);
-    }
     IndexBuffer& mine = found[static_cast<std::size_t>(omp_get_thread_num())];
     std::size_t used = 0;
-    mine.ensure(n / found.size() * 40 + 64, 0);
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (!list_wanted(options, i)) continue;
