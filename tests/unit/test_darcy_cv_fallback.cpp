@@ -16,35 +16,11 @@ namespace {
 
 using namespace lcmsph;
 
+// The 1D validation strip (15 cm, a velocity gate at one end, a vent at the other) on fixed particles,
+// its vent closing at 0.2 s.
 Case strip_with_a_closing_vent() {
-  return load_case_from_string(R"([simulation]
-solver = "darcy_cv"
-end_time = 0.3
-output_interval = 0.01
-[resin]
-viscosity = 0.1
-density = 1400.0
-[preform]
-porosity = 0.5
-permeability = 1e-9
-[capillary]
-pressure = "off"
-[sph]
-spacing = 1e-3
-[mold]
-outline = [[0.0, 0.0], [0.03, 0.0], [0.03, 0.004], [0.0, 0.004]]
-[[gate]]
-name = "inlet"
-from = [0.0, 0.0]
-to = [0.0, 0.004]
-velocity = 0.1
-[[vent]]
-name = "outlet"
-from = [0.03, 0.0]
-to = [0.03, 0.004]
-close_at = 0.2
-)",
-                               "strip.toml");
+  return load_case(std::string(LCMSPH_EXAMPLES) + "/validation/strip_1d_u01.toml",
+                   {"simulation.solver=\"darcy_cv\"", "vent.outlet.close_at=0.2"});
 }
 
 std::string state_of(FillSolver& solver, StateArchive::Use use) {
