@@ -199,8 +199,11 @@ nlohmann::json DrySpotTracker::summary_json() const {
 
 void DrySpotTracker::write_csv(const std::filesystem::path& file, const FillTimeMap& map) const {
   std::string text = "x_m,y_m,spot\n";
-  for (std::size_t k = 0; k < outline_of_node_.size(); ++k)
-    if (outline_of_node_[k] >= 0) text += fmt::format("{},{},{}\n", map.node(k).x, map.node(k).y, outline_of_node_[k]);
+  for (std::size_t k = 0; k < outline_of_node_.size(); ++k) {
+    if (outline_of_node_[k] < 0) continue;
+    const Vec2 x = map.node(k);
+    text += fmt::format("{},{},{}\n", x.x, x.y, outline_of_node_[k]);
+  }
   write_file_atomically(file, text);
 }
 

@@ -278,7 +278,7 @@ nlohmann::json DarcyCvSolver::summary_json() const {
 
 void DarcyCvSolver::serialise(StateArchive& a) {
   a.section("darcy_cv");
-  // A fallback (the run's last sound state, kept after every step) holds of the particles only their
+  // A fallback (the run's last sound state, kept at each health check) holds of the particles only their
   // pressures: where the nodes sit and what they are stay with the layout (the run loop keeps a new
   // fallback when a vent closes and re-lays them), and loading derives the rest (build_operator,
   // show_fill) as it does for a checkpoint. The whole particles were 61 of its 83 bytes a node.

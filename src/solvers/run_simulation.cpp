@@ -215,6 +215,7 @@ class RunLoop {
   void apply_vent_schedule() {
     if (!closing_vents_) return;
     const std::vector<VentRecord>& records = solver_.vent_records();
+    bool closed = false;
     for (std::size_t v = 0; v < case_.vents.size(); ++v) {
       const VentSpec& spec = case_.vents[v];
       if (!spec.closes() || !records[v].open()) continue;
@@ -223,10 +224,11 @@ class RunLoop {
                                                           : !std::isnan(recorder_.sensors().first_wet(spec.close_when));
       if (!shut) continue;
       solver_.close_vent(v);
-      // The last sound state with the vent closed: a solver's fallback may hold only what changes
-      // within one layout of its particles (the fixed-particle Darcy solver's does).
-      keep_fallback_state(solver_, loop_.last_good);
+      closed = true;
     }
+    // The last sound state with the vents closed, once for all that closed: a solver's fallback may
+    // hold only what changes within one layout of its particles (the fixed-particle Darcy solver's does).
+    if (closed) keep_fallback_state(solver_, loop_.last_good);
   }
 
   // Every vent closed while a velocity gate feeds: the resin has nowhere to go once the air is gone (the
