@@ -80,9 +80,25 @@ if(LCMSPH_WITH_HYPRE)
   endif()
 endif()
 
+# The CAD helper: parts from STEP, IGES, BREP, STL and Gmsh .msh files through the Gmsh API (Debian's
+# libgmsh-dev, with OpenCASCADE). A program of its own, which lcmsph runs on a [mold] file: Gmsh linked
+# into lcmsph would add some 40 MB to every run, and a crash of OpenCASCADE on a damaged file would take
+# the run with it instead of giving a one-line error (geometry/cad_surface.hpp).
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+file(GLOB LCMSPH_CAD_SOURCES CONFIGURE_DEPENDS src/cad/*.cpp)
+add_executable(lcmsph-cad ${LCMSPH_CAD_SOURCES})
+target_include_directories(lcmsph-cad PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(lcmsph-cad SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(lcmsph-cad PRIVATE ${GMSH_LIBRARY} fmt::fmt nlohmann_json::nlohmann_json)
+lcmsph_warnings(lcmsph-cad)
+# lcmsph looks for the helper beside itself first (an installed pair), then where this build puts it.
+target_compile_definitions(lcmsph_core PRIVATE LCMSPH_CAD_HELPER="$<TARGET_FILE:lcmsph-cad>")
+
 file(GLOB LCMSPH_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(lcmsph ${LCMSPH_APP_SOURCES})
 target_link_libraries(lcmsph PRIVATE lcmsph_core CLI11::CLI11)
+add_dependencies(lcmsph lcmsph-cad)  # run on a [mold] file
 lcmsph_warnings(lcmsph)
 # The figures are drawn by tools/lcmsph_plot.py with Debian's python3-matplotlib.
 set(LCMSPH_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python interpreter with matplotlib, for lcmsph plot")

@@ -9,6 +9,7 @@ LCMSPH_PACKAGES=(
   libtoml11-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev
   libgtest-dev libbenchmark-dev
   libhypre-dev
+  libgmsh-dev
   zlib1g-dev
   python3-matplotlib python3-numpy
   clang libclang-rt-14-dev

@@ -23,6 +23,7 @@ target_link_libraries(lcmsph_cli_tests PRIVATE lcmsph_core GTest::gtest_main)
 lcmsph_warnings(lcmsph_cli_tests)
 target_compile_definitions(lcmsph_cli_tests PRIVATE
   LCMSPH_BINARY="$<TARGET_FILE:lcmsph>"
+  LCMSPH_CAD_HELPER="$<TARGET_FILE:lcmsph-cad>"
   LCMSPH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LCMSPH_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 add_dependencies(lcmsph_cli_tests lcmsph)

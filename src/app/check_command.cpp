@@ -75,6 +75,7 @@ void print_preform(const Case& c) {
 int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force) {
   const std::optional<Case> c = load_validated_case(case_file, overrides);
   if (!c) return 2;
+  if (c->simulation.dimension == 3) return check_part_command(*c, case_file, overrides);
   bool refused = false;
   const RunCost cost = costly_case_check(*c, case_file, overrides, "", force, refused);  // before seeding anything
   if (refused) return 2;

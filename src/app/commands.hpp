@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "case/case.hpp"
+
 namespace lcmsph::app {
 
 struct RunArguments {
@@ -30,5 +32,7 @@ int plot_command(const std::string& out_dir, const std::string& figure_dir);
 int compare_command(const CompareArguments& args);
 int python_tool(const std::vector<std::string>& arguments);
 int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force);
+// check_command's part for a 3D case (check_part.cpp).
+int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides);
 
 }  // namespace lcmsph::app

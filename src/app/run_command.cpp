@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/load_validated_case.hpp"
 #include "app/output_directory.hpp"
+#include "case/case_key_source.hpp"
 #include "checkpoint/checkpoint_file.hpp"
 #include "common/state_stream.hpp"
 #include "common/output_error.hpp"
@@ -103,6 +104,13 @@ int run_command(const RunArguments& args) {
     } else {
       c = load_validated_case(args.case_file, args.overrides);
       if (!c) return 2;
+      if (c->simulation.dimension == 3) {
+        fmt::print(stderr, "error: {}\n",
+                   case_key_error(read_case_file(args.case_file), args.case_file, args.overrides, "simulation.dimension",
+                                  "running a 3D part is not available yet: `lcmsph check` reads, checks and seeds it")
+                       .what());
+        return 2;
+      }
       out = args.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(args.case_file).stem()
                                  : std::filesystem::path(args.out_dir);
       bool refused = false;

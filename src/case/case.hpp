@@ -26,7 +26,7 @@ struct Polygon {
 
 struct SimulationSettings {
   SolverKind solver = SolverKind::wcsph;
-  int dimension = 2;               // only 2 for now; the key exists so 3D cases can be added
+  int dimension = 2;               // 3: a part from a CAD file ([mold] file); read and seeded, not yet run
   double end_time = 0.0;           // s
   double output_interval = 0.0;    // s
   double fill_threshold = 0.99;    // wetted fraction at which the mold counts as filled
@@ -98,10 +98,21 @@ struct Circle {
   std::string name = {};                   // optional; a gate names the hole it runs round by it
 };
 
+// A length unit of [mold] unit: its name as the case gives it and its size in metres.
+struct LengthUnit {
+  std::string name = "m";
+  double metres = 1.0;
+};
+
 struct MoldGeometry {
-  Polygon outline;
+  Polygon outline;                         // 2D
   std::vector<Polygon> polygon_holes;
   std::vector<Circle> circle_holes;
+  // 3D: the part's CAD or mesh file (the path as the case gives it, relative to the case file's
+  // directory, and resolved) and the unit its lengths are in.
+  std::string file = {};
+  std::string file_path = {};
+  LengthUnit unit = {};
 };
 
 // How a gate drives the resin: a constant interstitial velocity U normal to the gate (the paper's; the

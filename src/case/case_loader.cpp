@@ -61,19 +61,25 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.simulation = case_detail::read_simulation(root.table("simulation"));
   result.resin = case_detail::read_resin(root.table("resin"));
   result.preform = case_detail::read_preform(root.table("preform"));
-  result.zones = case_detail::read_zones(root, result.preform);
+  const bool part = result.simulation.dimension == 3;
+  if (!part) result.zones = case_detail::read_zones(root, result.preform);
   result.capillary = case_detail::read_capillary(root.table("capillary"), result.resin);
   result.sph = case_detail::read_sph(root.table("sph"));
   result.darcy = case_detail::read_darcy(root.table("darcy"));
   result.air = case_detail::read_air(root.table("air"));
-  case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));
-  result.mold = std::move(mold.geometry);
-  auto openings = case_detail::read_openings(root, mold.named_holes);
-  result.gates = std::move(openings.gates);
-  result.vents = std::move(openings.vents);
-  result.sensors = case_detail::read_sensors(root);
-  case_detail::check_gate_sensors(root, result.gates, result.sensors);
-  case_detail::check_vent_sensors(root, result.vents, result.sensors);
+  if (part) {
+    result.mold = case_detail::read_part_mold(root.table("mold"), name);
+    case_detail::reject_entries_not_in_3d(root);
+  } else {
+    case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));
+    result.mold = std::move(mold.geometry);
+    auto openings = case_detail::read_openings(root, mold.named_holes);
+    result.gates = std::move(openings.gates);
+    result.vents = std::move(openings.vents);
+    result.sensors = case_detail::read_sensors(root);
+    case_detail::check_gate_sensors(root, result.gates, result.sensors);
+    case_detail::check_vent_sensors(root, result.vents, result.sensors);
+  }
   result.output = case_detail::read_output(root.table("output"));
   return result;
 }

@@ -36,6 +36,11 @@ struct MoldSection {
   std::vector<NamedHole> named_holes;  // only the holes that have a name, in file order
 };
 MoldSection read_mold(const TableReader& mold);
+// The [mold] of a 3D case (simulation.dimension = 3): its file, resolved against the directory of the
+// case file `case_name`, and its unit. The outline and holes of a 2D mold are refused there.
+MoldGeometry read_part_mold(const TableReader& mold, const std::string& case_name);
+// The entries a 3D case cannot have yet ([[gate]], [[vent]], [[zone]], [[sensor]]): the first one fails.
+void reject_entries_not_in_3d(const TableReader& root);
 
 struct Openings {
   std::vector<GateSpec> gates;

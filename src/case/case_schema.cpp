@@ -23,7 +23,7 @@ const std::vector<TableSchema>& all_tables() {
         "darcy", "viscosity", "wall_layers", "shifting", "density_diffusion", "pressure_gradient", "density_filter", "density_filter_every"}},
       {"darcy", false, {"courant", "linear_solver", "tolerance", "shifting", "max_time_step"}},
       {"air", false, {"ambient_pressure", "trapped"}},
-      {"mold", false, {"outline", "hole"}},
+      {"mold", false, {"outline", "hole", "file", "unit"}},
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
       {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure", "open_at", "open_when", "close_at", "close_when"}},
       {"vent", true, {"name", "from", "to", "close_at", "close_when"}},

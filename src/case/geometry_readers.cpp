@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -213,10 +214,41 @@ VentSpec read_vent(const TableReader& entry, std::set<std::string>& names_taken)
 
 MoldSection read_mold(const TableReader& mold) {
   mold.reject_unknown_keys(schema_keys("mold"));
+  for (const char* key : {"file", "unit"})
+    if (mold.find(key) != nullptr)
+      mold.fail(key, "a 2D mold is its outline; a part from a CAD file is 3D (simulation.dimension = 3)");
   MoldSection section;
   section.geometry.outline.points = mold.polygon("outline");
   for (const TableReader& hole : mold.array_of_tables("hole")) read_hole(hole, section);
   return section;
+}
+
+MoldGeometry read_part_mold(const TableReader& mold, const std::string& case_name) {
+  mold.reject_unknown_keys(schema_keys("mold"));
+  for (const char* key : {"outline", "hole"})
+    if (mold.find(key) != nullptr)
+      mold.fail(key, "a 3D part is given by its CAD file (mold.file); outline and holes are for 2D molds");
+  MoldGeometry geometry;
+  geometry.file = mold.string("file");
+  if (geometry.file.empty()) mold.fail("file", "give the path of the part's CAD or mesh file");
+  std::filesystem::path path(geometry.file);
+  if (path.is_relative()) path = std::filesystem::path(case_name).parent_path() / path;
+  geometry.file_path = path.lexically_normal().string();
+  static const std::vector<Choice<double>> units = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}};
+  const double metres = mold.choice_or("unit", units, 1.0);
+  for (const auto& u : units)
+    if (u.value == metres) geometry.unit = LengthUnit{std::string(u.name), metres};
+  return geometry;
+}
+
+void reject_entries_not_in_3d(const TableReader& root) {
+  for (const char* kind : {"gate", "vent", "zone", "sensor"}) {
+    const std::vector<TableReader> entries = root.array_of_tables(kind);
+    if (!entries.empty())
+      entries.front().fail_table(fmt::format("[[{}]] entries of a 3D part are not available yet: a 3D case is read, "
+                                             "checked and seeded (lcmsph check), not yet run",
+                                             kind));
+  }
 }
 
 Openings read_openings(const TableReader& root, const std::vector<NamedHole>& holes) {

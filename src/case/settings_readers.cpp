@@ -16,8 +16,8 @@ SimulationSettings read_simulation(const TableReader& simulation) {
   for (const SolverName& s : kSolverNames) solvers.push_back({s.name, s.kind});
   settings.solver = simulation.choice_or("solver", solvers, settings.solver);
   settings.dimension = simulation.integer_or("dimension", settings.dimension, 1);
-  if (settings.dimension != 2) {
-    simulation.fail("dimension", fmt::format("only 2 is supported for now, got {}", settings.dimension));
+  if (settings.dimension != 2 && settings.dimension != 3) {
+    simulation.fail("dimension", fmt::format("must be 2 or 3, got {}", settings.dimension));
   }
   settings.end_time = simulation.number("end_time", Interval::positive());
   settings.output_interval = simulation.number("output_interval", Interval::positive());

@@ -60,6 +60,7 @@ std::vector<GeometryProblem> check_sensors(const Case& c) {
 }  // namespace
 
 std::vector<GeometryProblem> check_loaded_case(const Case& c) {
+  if (c.simulation.dimension == 3) return {};  // the part's own checks come with its seeding (geometry/part_seeding)
   const SolverEntry& solver = solver_entry(c.simulation.solver);
   auto problems = check_solver_gates(c);
   if (problems.empty()) problems = check_gate_pressures(c);

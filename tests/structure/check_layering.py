@@ -4,7 +4,8 @@
 The layers, from the ground floor up (docs/architecture.md):
     common -> case -> geometry -> sph -> physics -> boundary -> output | checkpoint -> solvers -> app
 A file may include its own directory and any directory below it, never one above; output/ and
-checkpoint/ stand side by side and include neither each other. Prints one line per include that
+checkpoint/ stand side by side and include neither each other. cad/ is a program of its own (lcmsph-cad,
+the CAD reader that lcmsph runs), beside app/. Prints one line per include that
 breaks the rule and exits 1; prints a count and exits 0 when there is none.
 Usage: check_layering.py [REPOSITORY_ROOT]   (default: two directories above this script)
 """
@@ -13,7 +14,7 @@ import re
 import sys
 
 LEVEL = {"common": 0, "case": 1, "geometry": 2, "sph": 3, "physics": 4, "boundary": 5,
-         "output": 6, "checkpoint": 6, "solvers": 7, "app": 8}
+         "output": 6, "checkpoint": 6, "solvers": 7, "app": 8, "cad": 8}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"', re.MULTILINE)
 
 

@@ -463,8 +463,13 @@ const std::vector<MalformedLine> kMalformedLines = {
     {"velocity = 0.1", "pressure = 1e5",
      "case.toml:{}: key 'gate.inlet.pressure': pressure-driven gates need simulation.solver = \"darcy\" or "
      "\"darcy_cv\" (the weakly compressible solver has constant-velocity gates on the outline only)"},
+    {"dimension = 2", "dimension = 4",
+     "case.toml:{}: key 'simulation.dimension': must be 2 or 3, got 4"},
+    // a 2D mold's outline in a 3D case
     {"dimension = 2", "dimension = 3",
-     "case.toml:{}: key 'simulation.dimension': only 2 is supported for now, got 3"},
+     "case.toml:{}: key 'mold.outline': a 3D part is given by its CAD file (mold.file); outline and holes are for "
+     "2D molds",
+     "outline = [[0.0, 0.0], [0.15, 0.0], [0.15, 0.004], [0.0, 0.004]]"},
     {"kernel = \"wendland_c2\"", "kernel = \"quartc\"",
      "case.toml:{}: key 'sph.kernel': unknown value \"quartc\", "
      "accepted values: \"quartic\", \"wendland_c2\", did you mean 'quartic'?"},

@@ -1,0 +1,166 @@
+// 3D parts from CAD files (issue 21): the shipped STEP part seeds to its volume, an STL export of it to
+// the same count, and broken files, an implausible unit and walls too thin for the spacing each give
+// exit 2 and one line that names the case file's line and key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using lcmsph_cli_test::CommandResult;
+using lcmsph_cli_test::read_text;
+using lcmsph_cli_test::run_lcmsph;
+using lcmsph_cli_test::run_shell;
+using lcmsph_cli_test::shell_quoted;
+using lcmsph_cli_test::split_lines;
+using lcmsph_cli_test::TempDir;
+
+const std::string kExample = std::string(LCMSPH_EXAMPLES) + "/cad/curved_panel.toml";
+const std::string kStep = std::string(LCMSPH_EXAMPLES) + "/cad/curved_panel.step";
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+}
+
+// The example's case with its mold file (and more --set-like edits) replaced.
+fs::path case_with_file(const TempDir& dir, const std::string& file, const std::string& unit = "mm") {
+  std::string text = read_text(kExample);
+  text = std::regex_replace(text, std::regex("file = \"curved_panel.step\""), "file = \"" + file + "\"");
+  text = std::regex_replace(text, std::regex("unit = \"mm\""), "unit = \"" + unit + "\"");
+  const fs::path path = dir.path() / "part.toml";
+  write_text(path, text);
+  return path;
+}
+
+CommandResult convert(const std::string& input, const fs::path& output, const std::string& size = "") {
+  return run_shell(shell_quoted(LCMSPH_CAD_HELPER) + " convert " + shell_quoted(input) + " " +
+                   shell_quoted(output.string()) + (size.empty() ? "" : " " + size));
+}
+
+long particles(const std::string& check_output) {
+  std::smatch m;
+  if (!std::regex_search(check_output, m, std::regex(R"(particles +(\d+) resin when full)"))) return -1;
+  return std::stol(m[1]);
+}
+
+TEST(CadPart, TheShippedStepPartSeedsToItsVolume) {
+  for (const std::string spacing : {"1.3e-3", "1e-3"}) {
+    const CommandResult r = run_lcmsph({"check", kExample, "--set", "sph.spacing=" + spacing});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(\(([-+][0-9.]+) % of the solid's\))"))) << r.output;
+    EXPECT_LT(std::abs(std::stod(m[1])), 1.0) << "dx = " << spacing << ": " << r.output;
+    EXPECT_NE(r.output.find("at least 3 particles through every wall"), std::string::npos) << r.output;
+  }
+}
+
+TEST(CadPart, AnStlExportOfThePartGivesTheSameCountWithinOnePercent) {
+  TempDir dir;
+  const fs::path stl = dir.path() / "part.stl";
+  const CommandResult exported = convert(kStep, stl, "5");  // its own triangles, 5 mm at most
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  const CommandResult from_step = run_lcmsph({"check", kExample});
+  const CommandResult from_stl = run_lcmsph({"check", case_with_file(dir, stl.string()).string()});
+  ASSERT_EQ(from_step.exit_code, 0) << from_step.output;
+  ASSERT_EQ(from_stl.exit_code, 0) << from_stl.output;
+  EXPECT_NE(from_stl.output.find("a surface mesh"), std::string::npos) << from_stl.output;
+  const long a = particles(from_step.output), b = particles(from_stl.output);
+  ASSERT_GT(a, 0);
+  EXPECT_LT(std::abs(static_cast<double>(b - a)) / static_cast<double>(a), 0.01) << a << " against " << b;
+}
+
+// One line, exit 2, at the case file's line of `key`, holding `reason`.
+void expect_refused(const CommandResult& r, const fs::path& case_file, const std::string& key, const std::string& reason) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const auto lines = split_lines(r.output);
+  ASSERT_EQ(lines.size(), 1u) << r.output;
+  EXPECT_NE(lines[0].find(case_file.string() + ":"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("key '" + key + "'"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
+}
+
+TEST(CadPart, BrokenFilesGetOneLineAndExitTwo) {
+  TempDir dir;
+  const std::string step = read_text(kStep);
+  write_text(dir.path() / "truncated.step", step.substr(0, step.size() * 6 / 10));
+  write_text(dir.path() / "garbage.stl", "solid nothing\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\nend\n");
+  write_text(dir.path() / "shape.obj", "v 0 0 0\n");
+  // An open shell: one face, no volume.
+  write_text(dir.path() / "face.geo", "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {0, 0, 0, 100, 50};\n");
+  ASSERT_EQ(convert((dir.path() / "face.geo").string(), dir.path() / "face.step").exit_code, 0);
+  // An STL with one facet taken out: a gap.
+  ASSERT_EQ(convert(kStep, dir.path() / "whole.stl", "8").exit_code, 0);
+  std::string stl = read_text(dir.path() / "whole.stl");
+  const auto facet = stl.find("facet");
+  stl.erase(facet, stl.find("endfacet", facet) + 9 - facet);  // with its line break: Gmsh reads no empty line
+  write_text(dir.path() / "gap.stl", stl);
+
+  const struct {
+    std::string file, reason;
+  } broken[] = {
+      {"truncated.step", "cannot read it"},
+      {"garbage.stl", "it holds no surface triangles"},
+      {"shape.obj", "unknown kind of file '.obj'"},
+      {"face.step", "not a solid: it holds 1 surface(s) and no closed volume"},
+      {"gap.stl", "the surface is not closed: 3 edge(s) belong to one triangle only"},
+      {"missing.step", "no such file"},
+  };
+  for (const auto& b : broken) {
+    const fs::path case_file = case_with_file(dir, (dir.path() / b.file).string());
+    expect_refused(run_lcmsph({"check", case_file.string()}), case_file, "mold.file", b.reason);
+  }
+}
+
+TEST(CadPart, AUnitThatMakesThePartImplausibleIsNamed) {
+  TempDir dir;
+  const fs::path case_file = case_with_file(dir, kStep, "m");
+  expect_refused(run_lcmsph({"check", case_file.string()}), case_file, "mold.unit",
+                 "the part measures 241.6 x 200 x 69.41 m (241.6 m across), not a plausible part");
+}
+
+TEST(CadPart, AWallThinnerThanThreeSpacingsGivesItsThicknessAndTheSpacingThatResolvesIt) {
+  const CommandResult r = run_lcmsph({"check", kExample, "--set", "sph.spacing=1.5e-3"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  ASSERT_EQ(split_lines(r.output).size(), 1u) << r.output;
+  EXPECT_NE(r.output.find("--set sph.spacing=1.5e-3: key 'sph.spacing'"), std::string::npos) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(a wall only ([0-9.]+) mm thick at \()"))) << r.output;
+  // The shell's and the rib's 4 mm, between faces meshed with triangles of up to 4 dx = 6 mm: each
+  // curved face off by up to (6 mm)^2 / (8 x 500 mm) = 0.009 mm, Gmsh's sizes being approximate.
+  EXPECT_NEAR(std::stod(m[1]), 4.0, 0.03) << r.output;
+  EXPECT_NE(r.output.find("sph.spacing = 0.00133 m or less resolves it"), std::string::npos) << r.output;
+}
+
+TEST(CadPart, RunningAPartIsRefusedUntilThe3DSolversExist) {
+  TempDir dir;
+  const CommandResult r = run_lcmsph({"run", kExample, "--out", (dir.path() / "out").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(split_lines(r.output).size(), 1u) << r.output;
+  EXPECT_NE(r.output.find("key 'simulation.dimension': running a 3D part is not available yet"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST(CadPart, TwoDAndThreeDKeepTheirOwnMoldKeys) {
+  TempDir dir;
+  const std::string strip = std::string(LCMSPH_TEST_DATA) + "/strip_short.toml";
+  CommandResult r = run_lcmsph({"check", strip, "--set", "mold.file=part.step"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("a part from a CAD file is 3D (simulation.dimension = 3)"), std::string::npos) << r.output;
+  r = run_lcmsph({"check", kExample, "--set", "mold.unit=furlong"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("accepted values: \"m\", \"cm\", \"mm\", \"in\""), std::string::npos) << r.output;
+  write_text(dir.path() / "gated.toml", read_text(kExample) + "\n[[gate]]\nname = \"g\"\nfrom = [0, 0]\nto = [1, 0]\nvelocity = 0.1\n");
+  r = run_lcmsph({"check", (dir.path() / "gated.toml").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("[[gate]] entries of a 3D part are not available yet"), std::string::npos) << r.output;
+}
+
+}  // namespace
