@@ -2,19 +2,65 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 
 #include "app/commands.hpp"
 #include "case/case_key_source.hpp"
+#include "geometry/part_boundary.hpp"
 #include "geometry/part_seeding.hpp"
 
 namespace lcmsph::app {
 
+namespace {
+
+std::string describe_place(const PartOpening& o, const LengthUnit& unit) {
+  const PartPlace& p = o.place;
+  const Vec3 c = (1.0 / unit.metres) * p.centre;
+  const std::string at = fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", c.x, c.y, c.z, unit.name);
+  const double r = p.radius / unit.metres;
+  switch (p.shape) {
+    case PartPlaceShape::surface: return fmt::format("the surface '{}'", p.surface);
+    case PartPlaceShape::ball: return fmt::format("the surface within {:.4g} {} of {}", r, unit.name, at);
+    case PartPlaceShape::disc: return fmt::format("a disc of radius {:.4g} {} at {}", r, unit.name, at);
+    case PartPlaceShape::sphere_port: return fmt::format("a spherical port of radius {:.4g} {} at {}", r, unit.name, at);
+    case PartPlaceShape::hemisphere_port: return fmt::format("a hemispherical port of radius {:.4g} {} at {}", r, unit.name, at);
+  }
+  return {};
+}
+
+void print_openings(const Case& c, const PartOpenings& openings, const std::vector<BoundaryNode>& boundary) {
+  std::vector<std::size_t> nodes(openings.all().size(), 0);
+  std::size_t walls = 0;
+  for (const BoundaryNode& b : boundary) (b.opening < 0 ? walls : nodes[static_cast<std::size_t>(b.opening)]) += 1;
+  for (std::size_t k = 0; k < openings.all().size(); ++k) {
+    const PartOpening& o = openings.all()[k];
+    std::string drive;
+    if (o.gate) {
+      const GateSpec& g = c.gates[k];
+      drive = g.drive == GateDrive::pressure ? fmt::format("pressure {:.4g} Pa, ", g.pressure)
+                                             : fmt::format("velocity {:.4g} m/s, ", g.velocity);
+    }
+    fmt::print("  {:<19}{}{}: {:.4g} m^2, {} {} nodes\n", fmt::format("{} '{}'", o.gate ? "gate" : "vent", o.name), drive,
+               describe_place(o, c.mold.unit), o.area, nodes[k], o.gate ? "buffer" : "ambient");
+  }
+  fmt::print("  walls              {} nodes outside the part within the kernel's support\n", walls);
+}
+
+}  // namespace
+
 int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides) {
   const auto start = std::chrono::steady_clock::now();
   SeededPart part;
+  std::optional<PartOpenings> openings;
+  std::vector<BoundaryNode> boundary;
+  const int layers = c.sph.wall_layers > 0 ? c.sph.wall_layers
+                                           : static_cast<int>(std::ceil(2.0 * c.sph.smoothing_ratio - 1e-9));
   try {
     part = seed_part(c.mold, c.sph.spacing);
+    openings.emplace(part.surface, c.gates, c.vents, c.mold.unit, c.sph.spacing);
+    boundary = seed_part_boundary(part, *openings, layers);
   } catch (const PartError& e) {
     fmt::print(stderr, "error: {}\n", case_key_error(read_case_file(case_file), case_file, overrides, e.key, e.what()).what());
     return 2;
@@ -35,6 +81,7 @@ int check_part_command(const Case& c, const std::string& case_file, const std::v
                  ? fmt::format(" ({:+.2f} % of the solid's)", 100.0 * (seeded / *part.surface.cad_volume - 1.0))
                  : std::string());
   fmt::print("  walls              at least {:.0f} particles through every wall\n", kParticlesThroughWall);
+  print_openings(c, *openings, boundary);
   for (const auto& [name, faces] : part.surface.named_surfaces)
     fmt::print("  named surface      '{}' ({} face(s))\n", name, faces.size());
   fmt::print("  read and seeded in {:.2f} s\n", seconds);

@@ -7,6 +7,7 @@
 
 #include "case/solver_kind.hpp"
 #include "common/vec2.hpp"
+#include "common/vec3.hpp"
 
 namespace lcmsph {
 
@@ -115,6 +116,20 @@ struct MoldGeometry {
   LengthUnit unit = {};
 };
 
+// Where a gate or vent of a 3D part is (simulation.dimension = 3): a named surface of the part's file;
+// the part's surface within a ball (a point with a radius), or within it and facing `normal` (a disc on
+// a face); or, for a gate, a port cut out of the part: a sphere inside it, or a hemisphere on a wall
+// (the sphere centred on the wall's surface, its half inside the part).
+enum class PartPlaceShape { surface, ball, disc, sphere_port, hemisphere_port };
+struct PartPlace {
+  PartPlaceShape shape = PartPlaceShape::surface;
+  std::string surface = {};                // shape surface: the name
+  Vec3 centre = {};                        // m
+  double radius = 0.0;                     // m
+  Vec3 normal = {};                        // unit; shape disc: the face's outward normal
+  bool is_port() const { return shape == PartPlaceShape::sphere_port || shape == PartPlaceShape::hemisphere_port; }
+};
+
 // How a gate drives the resin: a constant interstitial velocity U normal to the gate (the paper's; the
 // resin flow rate is eps U w), or a constant pressure relative to ambient (the usual industrial mode).
 enum class GateDrive { velocity, pressure };
@@ -137,6 +152,7 @@ struct GateSpec {
   // stays open. A closed gate is a wall.
   std::optional<double> open_at = {}, close_at = {};  // s
   std::string open_when = {}, close_when = {};        // sensor names
+  PartPlace part = {};                     // 3D: where it is (from, to and hole are 2D's)
 };
 
 struct VentSpec {
@@ -147,6 +163,7 @@ struct VentSpec {
   // throughout.
   std::optional<double> close_at = {};  // s
   std::string close_when = {};          // "arrival" or a sensor's name
+  PartPlace part = {};                  // 3D: where it is (from and to are 2D's)
   bool closes() const { return close_at.has_value() || !close_when.empty(); }
 };
 inline constexpr const char* kVentArrival = "arrival";  // close_when: when resin first leaves through it

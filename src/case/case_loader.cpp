@@ -69,6 +69,11 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.air = case_detail::read_air(root.table("air"));
   if (part) {
     result.mold = case_detail::read_part_mold(root.table("mold"), name);
+    auto openings = case_detail::read_part_openings(root);
+    result.gates = std::move(openings.gates);
+    result.vents = std::move(openings.vents);
+    case_detail::check_gate_sensors(root, result.gates, result.sensors);
+    case_detail::check_vent_sensors(root, result.vents, result.sensors);
     case_detail::reject_entries_not_in_3d(root);
   } else {
     case_detail::MoldSection mold = case_detail::read_mold(root.table("mold"));

@@ -2,7 +2,9 @@
 // One reader per section of the case file: checked TOML table -> plain settings of case.hpp.
 // Each rejects keys its table does not define, then reads and range-checks every value.
 // Internal to src/case.
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "case/case.hpp"
@@ -36,16 +38,30 @@ struct MoldSection {
   std::vector<NamedHole> named_holes;  // only the holes that have a name, in file order
 };
 MoldSection read_mold(const TableReader& mold);
-// The [mold] of a 3D case (simulation.dimension = 3): its file, resolved against the directory of the
-// case file `case_name`, and its unit. The outline and holes of a 2D mold are refused there.
-MoldGeometry read_part_mold(const TableReader& mold, const std::string& case_name);
-// The entries a 3D case cannot have yet ([[gate]], [[vent]], [[zone]], [[sensor]]): the first one fails.
-void reject_entries_not_in_3d(const TableReader& root);
 
 struct Openings {
   std::vector<GateSpec> gates;
   std::vector<VentSpec> vents;
 };
+
+// What 2D and 3D gates and vents share (geometry_readers.cpp).
+// A gate or vent is named "gate.NAME" in messages once it has a usable name, the same form --set takes;
+// until then (no name, or a bad one) it keeps its position, "gate[N]".
+TableReader labelled_by_name(const TableReader& entry, std::string_view kind);
+std::string read_unique_name(const TableReader& entry, std::set<std::string>& names_taken);
+void read_gate_drive(const TableReader& gate, GateSpec& spec);     // velocity or pressure, or a ramp
+void read_gate_schedule(const TableReader& gate, GateSpec& spec);  // open_at/when, close_at/when
+void read_vent_closing(const TableReader& vent, VentSpec& spec);   // close_at/when
+
+// part_readers.cpp: a 3D case (simulation.dimension = 3).
+// Its [mold]: the file, resolved against the directory of the case file `case_name`, and its unit. The
+// outline and holes of a 2D mold are refused there.
+MoldGeometry read_part_mold(const TableReader& mold, const std::string& case_name);
+// Its [[gate]] (at least one) and [[vent]] entries, placed by PartPlace's keys; from, to and hole refused.
+Openings read_part_openings(const TableReader& root);
+// The entries a 3D case cannot have yet ([[zone]], [[sensor]]): the first one fails.
+void reject_entries_not_in_3d(const TableReader& root);
+
 // Reads [[gate]] and [[vent]] from the top level together: their names must be unique across both.
 // `holes`: the named [[mold.hole]]s, for a gate's hole = "NAME". What the solver accepts and whether a
 // pressure gate beats the front's p_c are checked after loading (solvers/case_checks).

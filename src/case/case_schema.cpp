@@ -25,8 +25,9 @@ const std::vector<TableSchema>& all_tables() {
       {"air", false, {"ambient_pressure", "trapped"}},
       {"mold", false, {"outline", "hole", "file", "unit"}},
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
-      {"gate", true, {"name", "from", "to", "hole", "velocity", "pressure", "open_at", "open_when", "close_at", "close_when"}},
-      {"vent", true, {"name", "from", "to", "close_at", "close_when"}},
+      {"gate", true, {"name", "from", "to", "hole", "surface", "centre", "center", "radius", "normal", "port", "velocity",
+                      "pressure", "open_at", "open_when", "close_at", "close_when"}},
+      {"vent", true, {"name", "from", "to", "surface", "centre", "center", "radius", "normal", "close_at", "close_when"}},
       {"sensor", true, {"name", "at"}},
       {"output", false, {"snapshots", "snapshot_interval", "checkpoint_interval", "checkpoint_wall_interval"}},
   };

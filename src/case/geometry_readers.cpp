@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <set>
 #include <string>
 
@@ -73,24 +72,6 @@ void read_hole(const TableReader& hole, MoldSection& mold) {
   geometry.circle_holes.push_back(circle);
 }
 
-// A gate or vent is named "gate.NAME" in messages once it has a usable name, the same form --set
-// takes; until then (no name, or a bad one) it keeps its position, "gate[N]".
-TableReader labelled_by_name(const TableReader& entry, std::string_view kind) {
-  const TomlValue* name = entry.find("name");
-  if (name && name->is_string() && is_valid_name(name->as_string().str)) {
-    return entry.relabelled(fmt::format("{}.{}", kind, name->as_string().str));
-  }
-  return entry;
-}
-
-std::string read_unique_name(const TableReader& entry, std::set<std::string>& names_taken) {
-  std::string name = checked_name(entry);
-  if (!names_taken.insert(name).second) {
-    entry.fail("name", fmt::format("duplicate name '{}', names must be unique among gates and vents", name));
-  }
-  return name;
-}
-
 // hole = "NAME": the index of that circle hole.
 int read_gate_hole(const TableReader& gate, const std::vector<NamedHole>& holes) {
   const std::string name = gate.string("hole");
@@ -150,6 +131,58 @@ double read_drive_value(const TableReader& gate, const char* key, std::vector<Ve
   return largest;
 }
 
+// The keys that place a gate or vent on a 3D part, refused in 2D.
+void reject_part_place_keys(const TableReader& entry) {
+  for (const char* key : {"surface", "centre", "center", "radius", "normal", "port"})
+    if (entry.find(key) != nullptr)
+      entry.fail(key, "places a gate or vent on a 3D part (simulation.dimension = 3); a 2D one is given by from and "
+                      "to (or hole)");
+}
+
+GateSpec read_gate(const TableReader& entry, const std::vector<NamedHole>& holes, std::set<std::string>& names_taken) {
+  const TableReader gate = labelled_by_name(entry, "gate");
+  gate.reject_unknown_keys(schema_keys("gate"));
+  reject_part_place_keys(gate);
+  GateSpec spec;
+  spec.name = read_unique_name(gate, names_taken);
+  read_gate_place(gate, holes, spec);
+  read_gate_drive(gate, spec);
+  read_gate_schedule(gate, spec);
+  return spec;
+}
+
+VentSpec read_vent(const TableReader& entry, std::set<std::string>& names_taken) {
+  const TableReader vent = labelled_by_name(entry, "vent");
+  vent.reject_unknown_keys(schema_keys("vent"));
+  reject_part_place_keys(vent);
+  VentSpec spec;
+  spec.name = read_unique_name(vent, names_taken);
+  spec.from = vent.point("from");
+  spec.to = vent.point("to");
+  read_vent_closing(vent, spec);
+  return spec;
+}
+
+}  // namespace
+
+// A gate or vent is named "gate.NAME" in messages once it has a usable name, the same form --set
+// takes; until then (no name, or a bad one) it keeps its position, "gate[N]".
+TableReader labelled_by_name(const TableReader& entry, std::string_view kind) {
+  const TomlValue* name = entry.find("name");
+  if (name && name->is_string() && is_valid_name(name->as_string().str)) {
+    return entry.relabelled(fmt::format("{}.{}", kind, name->as_string().str));
+  }
+  return entry;
+}
+
+std::string read_unique_name(const TableReader& entry, std::set<std::string>& names_taken) {
+  std::string name = checked_name(entry);
+  if (!names_taken.insert(name).second) {
+    entry.fail("name", fmt::format("duplicate name '{}', names must be unique among gates and vents", name));
+  }
+  return name;
+}
+
 // When the gate opens and closes: at a time or when a sensor is first wetted, not both.
 void read_gate_schedule(const TableReader& gate, GateSpec& spec) {
   for (const char* event : {"open", "close"}) {
@@ -185,32 +218,12 @@ void read_gate_drive(const TableReader& gate, GateSpec& spec) {
   spec.pressure = read_drive_value(gate, "pressure", spec.ramp);
 }
 
-GateSpec read_gate(const TableReader& entry, const std::vector<NamedHole>& holes, std::set<std::string>& names_taken) {
-  const TableReader gate = labelled_by_name(entry, "gate");
-  gate.reject_unknown_keys(schema_keys("gate"));
-  GateSpec spec;
-  spec.name = read_unique_name(gate, names_taken);
-  read_gate_place(gate, holes, spec);
-  read_gate_drive(gate, spec);
-  read_gate_schedule(gate, spec);
-  return spec;
-}
-
-VentSpec read_vent(const TableReader& entry, std::set<std::string>& names_taken) {
-  const TableReader vent = labelled_by_name(entry, "vent");
-  vent.reject_unknown_keys(schema_keys("vent"));
-  VentSpec spec;
-  spec.name = read_unique_name(vent, names_taken);
-  spec.from = vent.point("from");
-  spec.to = vent.point("to");
+void read_vent_closing(const TableReader& vent, VentSpec& spec) {
   if (vent.find("close_at") && vent.find("close_when"))
     vent.fail("close_when", "give close_at (a time) or close_when (\"arrival\" or a sensor's name), not both");
   spec.close_at = vent.optional_number("close_at", Interval::non_negative());
   if (vent.find("close_when")) spec.close_when = vent.string("close_when");
-  return spec;
 }
-
-}  // namespace
 
 MoldSection read_mold(const TableReader& mold) {
   mold.reject_unknown_keys(schema_keys("mold"));
@@ -221,34 +234,6 @@ MoldSection read_mold(const TableReader& mold) {
   section.geometry.outline.points = mold.polygon("outline");
   for (const TableReader& hole : mold.array_of_tables("hole")) read_hole(hole, section);
   return section;
-}
-
-MoldGeometry read_part_mold(const TableReader& mold, const std::string& case_name) {
-  mold.reject_unknown_keys(schema_keys("mold"));
-  for (const char* key : {"outline", "hole"})
-    if (mold.find(key) != nullptr)
-      mold.fail(key, "a 3D part is given by its CAD file (mold.file); outline and holes are for 2D molds");
-  MoldGeometry geometry;
-  geometry.file = mold.string("file");
-  if (geometry.file.empty()) mold.fail("file", "give the path of the part's CAD or mesh file");
-  std::filesystem::path path(geometry.file);
-  if (path.is_relative()) path = std::filesystem::path(case_name).parent_path() / path;
-  geometry.file_path = path.lexically_normal().string();
-  static const std::vector<Choice<double>> units = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}};
-  const double metres = mold.choice_or("unit", units, 1.0);
-  for (const auto& u : units)
-    if (u.value == metres) geometry.unit = LengthUnit{std::string(u.name), metres};
-  return geometry;
-}
-
-void reject_entries_not_in_3d(const TableReader& root) {
-  for (const char* kind : {"gate", "vent", "zone", "sensor"}) {
-    const std::vector<TableReader> entries = root.array_of_tables(kind);
-    if (!entries.empty())
-      entries.front().fail_table(fmt::format("[[{}]] entries of a 3D part are not available yet: a 3D case is read, "
-                                             "checked and seeded (lcmsph check), not yet run",
-                                             kind));
-  }
 }
 
 Openings read_openings(const TableReader& root, const std::vector<NamedHole>& holes) {

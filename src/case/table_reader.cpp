@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "case/case_loader.hpp"
@@ -35,21 +36,30 @@ double to_number(const TomlValue& value, std::string_view key, const std::string
   return *x;
 }
 
-Vec2 to_point(const TomlValue& value, std::string_view key, const std::string& case_name) {
-  if (!value.is_array() || value.as_array().size() != 2) {
-    fail_at(&value, case_name, key, "expected a point [x, y], found " + describe_value(value));
+// The coordinates of a point [x, y] (dimension 2) or [x, y, z] (3), all finite.
+std::array<double, 3> to_coordinates(const TomlValue& value, std::string_view key, const std::string& case_name,
+                                     std::size_t dimension) {
+  const char* form = dimension == 2 ? "[x, y]" : "[x, y, z]";
+  if (!value.is_array() || value.as_array().size() != dimension) {
+    fail_at(&value, case_name, key, fmt::format("expected a point {}, found {}", form, describe_value(value)));
   }
-  const TomlValue& x = value.as_array()[0];
-  const TomlValue& y = value.as_array()[1];
-  for (const auto& [name, coordinate] : {std::pair{"x", &x}, std::pair{"y", &y}}) {
-    const std::optional<double> number = as_double(*coordinate);
+  std::array<double, 3> coordinates{};
+  for (std::size_t a = 0; a < dimension; ++a) {
+    const TomlValue& coordinate = value.as_array()[a];
+    const std::optional<double> number = as_double(coordinate);
     if (!number || !std::isfinite(*number)) {
-      fail_at(coordinate, case_name, key,
-              fmt::format("expected a point [x, y] of two finite numbers, but {} is {}", name,
-                          describe_value(*coordinate)));
+      fail_at(&coordinate, case_name, key,
+              fmt::format("expected a point {} of {} finite numbers, but {} is {}", form,
+                          dimension == 2 ? "two" : "three", "xyz"[a], describe_value(coordinate)));
     }
+    coordinates[a] = *number;
   }
-  return {*as_double(x), *as_double(y)};
+  return coordinates;
+}
+
+Vec2 to_point(const TomlValue& value, std::string_view key, const std::string& case_name) {
+  const auto c = to_coordinates(value, key, case_name, 2);
+  return {c[0], c[1]};
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -251,6 +261,11 @@ Vec2 TableReader::point(std::string_view key) const {
 
 Vec2 TableReader::point_or(std::string_view key, Vec2 fallback) const {
   return find(key) ? point(key) : fallback;
+}
+
+Vec3 TableReader::point3(std::string_view key) const {
+  const auto c = to_coordinates(require(key), dotted(key), case_name_, 3);
+  return {c[0], c[1], c[2]};
 }
 
 std::vector<Vec2> TableReader::polygon(std::string_view key) const { return points(key, 3); }

@@ -10,6 +10,7 @@
 
 #include "case/toml_tree.hpp"
 #include "common/vec2.hpp"
+#include "common/vec3.hpp"
 
 namespace lcmsph::case_detail {
 
@@ -87,6 +88,7 @@ class TableReader {
   std::string string(std::string_view key) const;  // required
   Vec2 point(std::string_view key) const;          // required [x, y]
   Vec2 point_or(std::string_view key, Vec2 fallback) const;
+  Vec3 point3(std::string_view key) const;         // required [x, y, z]
   std::vector<Vec2> polygon(std::string_view key) const;  // required, at least 3 points
   std::vector<Vec2> points(std::string_view key, std::size_t min_points) const;  // required [[x, y], ...]
 

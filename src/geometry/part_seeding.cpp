@@ -38,6 +38,7 @@ SeededPart seed_part(const MoldGeometry& mold, double spacing) {
   try {
     weld_vertices(part.surface);
     check_closed(part.surface, mold.unit);
+    orient_outward(part.surface, mold.unit);
     part.lattice = make_solid_lattice(part.surface, spacing);
     part.nodes = solid_nodes(part.surface, part.lattice, mold.unit);
   } catch (const CadError& e) {

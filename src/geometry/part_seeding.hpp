@@ -19,7 +19,7 @@ struct PartError : CadError {
 };
 
 struct SeededPart {
-  SurfaceMesh surface;                     // welded and closed
+  SurfaceMesh surface;                     // welded, closed and oriented outward
   Lattice3 lattice;
   std::vector<std::array<int, 3>> nodes;   // inside, by k, then j, then i
   double seeded_volume() const {           // nodes x dx^3

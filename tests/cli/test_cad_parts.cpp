@@ -50,6 +50,22 @@ long particles(const std::string& check_output) {
   return std::stol(m[1]);
 }
 
+// One line, exit 2, at `source` (the case file's line, or the --set that gave the key), naming `key` and
+// holding `reason`.
+void expect_refused(const CommandResult& r, const std::string& source, const std::string& key, const std::string& reason) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  const auto lines = split_lines(r.output);
+  ASSERT_EQ(lines.size(), 1u) << r.output;
+  EXPECT_NE(lines[0].find(source), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("key '" + key + "'"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
+}
+
+// The same at the case file's line.
+void expect_refused(const CommandResult& r, const fs::path& case_file, const std::string& key, const std::string& reason) {
+  expect_refused(r, case_file.string() + ":", key, reason);
+}
+
 TEST(CadPart, TheShippedStepPartSeedsToItsVolume) {
   for (const std::string spacing : {"1.3e-3", "1e-3"}) {
     const CommandResult r = run_lcmsph({"check", kExample, "--set", "sph.spacing=" + spacing});
@@ -59,6 +75,44 @@ TEST(CadPart, TheShippedStepPartSeedsToItsVolume) {
     EXPECT_LT(std::abs(std::stod(m[1])), 1.0) << "dx = " << spacing << ": " << r.output;
     EXPECT_NE(r.output.find("at least 3 particles through every wall"), std::string::npos) << r.output;
   }
+}
+
+TEST(CadPart, TheShippedPartsGateAndVentCoverTheirFaces) {
+  const CommandResult r = run_lcmsph({"check", kExample});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  // The inlet: the end face within 8 mm of the shell's middle under the rib, 86.99 mm^2 of the shell's
+  // and the rib's cross-section (integrated on a 2001 x 2001 grid); the vent: the far end face,
+  // span / 2 (504^2 - 500^2) mm^2 of the shell and 20 x 4 mm^2 of the rib, 1084 mm^2.
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(gate 'inlet' .*: ([0-9.e+-]+) m\^2, (\d+) buffer nodes)"))) << r.output;
+  EXPECT_NEAR(std::stod(m[1]) / 86.99e-6, 1.0, 5e-3);
+  EXPECT_GT(std::stol(m[2]), 0);
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(vent 'far_end' .*: ([0-9.e+-]+) m\^2, (\d+) ambient nodes)"))) << r.output;
+  EXPECT_NEAR(std::stod(m[1]) / 1084e-6, 1.0, 1e-3);
+}
+
+TEST(CadPart, TheNamedSurfacesOfAMshFileAreItsGatesAndVents) {
+  TempDir dir;
+  write_text(dir.path() / "box.geo", "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 60, 20, 6};\n"
+                                     "Physical Surface(\"inlet\") = {1};\nPhysical Surface(\"outlet\") = {2};\n"
+                                     "Physical Surface(\"walls\") = {3, 4, 5, 6};\nPhysical Volume(\"part\") = {1};\n");
+  ASSERT_EQ(convert((dir.path() / "box.geo").string(), dir.path() / "box.msh", "3").exit_code, 0);
+  std::string text = read_text(kExample);
+  text = text.substr(0, text.find("[[gate]]"));
+  text = std::regex_replace(text, std::regex("file = \"curved_panel.step\""), "file = \"box.msh\"");
+  text = std::regex_replace(text, std::regex("spacing = 1.3e-3"), "spacing = 1e-3");
+  text += "[[gate]]\nname = \"in\"\nsurface = \"inlet\"\nvelocity = 0.01\n\n[[vent]]\nname = \"out\"\nsurface = \"outlet\"\n";
+  const fs::path case_file = dir.path() / "box.toml";
+  write_text(case_file, text);
+  CommandResult r = run_lcmsph({"check", case_file.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The x = 0 face, 20 x 6 mm, and the nodes straight behind it: 20 x 6 lines, 3 deep.
+  EXPECT_NE(r.output.find("the surface 'inlet': 0.00012 m^2, 360 buffer nodes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the surface 'outlet': 0.00012 m^2, 360 ambient nodes"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particles          7200 resin when full"), std::string::npos) << r.output;
+  r = run_lcmsph({"check", case_file.string(), "--set", "gate.in.surface=inlte"});
+  expect_refused(r, std::string("--set gate.in.surface=inlte"), "gate.in.surface",
+                 "the part's file has no surface named 'inlte' (it names 'inlet', 'outlet', 'walls')");
 }
 
 TEST(CadPart, AnStlExportOfThePartGivesTheSameCountWithinOnePercent) {
@@ -74,16 +128,6 @@ TEST(CadPart, AnStlExportOfThePartGivesTheSameCountWithinOnePercent) {
   const long a = particles(from_step.output), b = particles(from_stl.output);
   ASSERT_GT(a, 0);
   EXPECT_LT(std::abs(static_cast<double>(b - a)) / static_cast<double>(a), 0.01) << a << " against " << b;
-}
-
-// One line, exit 2, at the case file's line of `key`, holding `reason`.
-void expect_refused(const CommandResult& r, const fs::path& case_file, const std::string& key, const std::string& reason) {
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  const auto lines = split_lines(r.output);
-  ASSERT_EQ(lines.size(), 1u) << r.output;
-  EXPECT_NE(lines[0].find(case_file.string() + ":"), std::string::npos) << lines[0];
-  EXPECT_NE(lines[0].find("key '" + key + "'"), std::string::npos) << lines[0];
-  EXPECT_NE(lines[0].find(reason), std::string::npos) << lines[0];
 }
 
 TEST(CadPart, BrokenFilesGetOneLineAndExitTwo) {
@@ -157,10 +201,20 @@ TEST(CadPart, TwoDAndThreeDKeepTheirOwnMoldKeys) {
   r = run_lcmsph({"check", kExample, "--set", "mold.unit=furlong"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("accepted values: \"m\", \"cm\", \"mm\", \"in\""), std::string::npos) << r.output;
-  write_text(dir.path() / "gated.toml", read_text(kExample) + "\n[[gate]]\nname = \"g\"\nfrom = [0, 0]\nto = [1, 0]\nvelocity = 0.1\n");
-  r = run_lcmsph({"check", (dir.path() / "gated.toml").string()});
+  write_text(dir.path() / "segment.toml",
+             read_text(kExample) + "\n[[gate]]\nname = \"g\"\nfrom = [0, 0]\nto = [1, 0]\nvelocity = 0.1\n");
+  r = run_lcmsph({"check", (dir.path() / "segment.toml").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("[[gate]] entries of a 3D part are not available yet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("key 'gate.g.from': a gate or vent of a 3D part is given by surface"), std::string::npos)
+      << r.output;
+  write_text(dir.path() / "zoned.toml",
+             read_text(kExample) + "\n[[zone]]\nname = \"z\"\npoints = [[0, 0], [1, 0], [1, 1]]\nporosity = 0.4\n");
+  r = run_lcmsph({"check", (dir.path() / "zoned.toml").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("[[zone]] entries of a 3D part are not available yet"), std::string::npos) << r.output;
+  r = run_lcmsph({"check", strip, "--set", "gate.inlet.surface=top"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("places a gate or vent on a 3D part"), std::string::npos) << r.output;
 }
 
 }  // namespace

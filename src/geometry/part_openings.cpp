@@ -1,0 +1,161 @@
+#include "geometry/part_openings.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "geometry/closed_surface.hpp"
+#include "geometry/part_seeding.hpp"
+#include "geometry/triangle_queries.hpp"
+
+namespace lcmsph {
+namespace {
+
+constexpr double kDiscFacing = 0.70710678118654752;  // a disc takes the faces within 45 degrees of its normal
+
+Vec3 outward_normal(const SurfaceMesh& mesh, std::uint32_t t) {
+  const auto& tri = mesh.triangles[t];
+  const Vec3 n = cross(mesh.vertices[tri[1]] - mesh.vertices[tri[0]], mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
+  const double length = norm(n);
+  return length > 0.0 ? (1.0 / length) * n : n;
+}
+
+double triangle_area(Vec3 a, Vec3 b, Vec3 c) { return 0.5 * norm(cross(b - a, c - a)); }
+
+std::string in_unit(Vec3 p, const LengthUnit& unit) {
+  const Vec3 q = (1.0 / unit.metres) * p;
+  return fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", q.x, q.y, q.z, unit.name);
+}
+
+// The distance from p to the surface, and whether p is inside the part (the nearest triangle's outward
+// normal points away from it).
+struct SurfaceSide {
+  double distance;
+  bool inside;
+};
+SurfaceSide side_of_surface(const SurfaceMesh& mesh, Vec3 p) {
+  SurfaceSide best{INFINITY, false};
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec3 q = closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+    const double d = norm(p - q);
+    if (d < best.distance) best = {d, dot(p - q, outward_normal(mesh, t)) < 0.0};
+  }
+  return best;
+}
+
+}  // namespace
+
+double area_in_ball(Vec3 a, Vec3 b, Vec3 c, Vec3 centre, double radius, int depth) {
+  const double r2 = radius * radius;
+  const auto inside = [&](Vec3 p) { return dot(p - centre, p - centre) <= r2; };
+  if (inside(a) && inside(b) && inside(c)) return triangle_area(a, b, c);  // the ball is convex
+  const Vec3 q = closest_point_on_triangle(centre, a, b, c);
+  if (!inside(q)) return 0.0;
+  if (depth == 0) return inside((1.0 / 3.0) * (a + b + c)) ? triangle_area(a, b, c) : 0.0;
+  const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+  return area_in_ball(a, ab, ca, centre, radius, depth - 1) + area_in_ball(ab, b, bc, centre, radius, depth - 1) +
+         area_in_ball(ca, bc, c, centre, radius, depth - 1) + area_in_ball(ab, bc, ca, centre, radius, depth - 1);
+}
+
+PartOpenings::PartOpenings(const SurfaceMesh& mesh, const std::vector<GateSpec>& gates,
+                           const std::vector<VentSpec>& vents, const LengthUnit& unit, double spacing)
+    : mesh_(mesh), neighbour_(edge_neighbours(mesh)) {
+  for (const GateSpec& g : gates) openings_.push_back({g.name, true, g.part, {}, 0.0});
+  for (const VentSpec& v : vents) openings_.push_back({v.name, false, v.part, {}, 0.0});
+  gates_ = gates.size();
+  for (PartOpening& o : openings_) {
+    const std::string entry = fmt::format("{}.{}", o.gate ? "gate" : "vent", o.name);
+    const std::string key = entry + (o.place.shape == PartPlaceShape::surface ? ".surface" : ".centre");
+    if (o.place.shape == PartPlaceShape::surface) {
+      const auto named = mesh.named_surfaces.find(o.place.surface);
+      if (named == mesh.named_surfaces.end()) {
+        std::vector<std::string> names;
+        for (const auto& [name, faces] : mesh.named_surfaces) names.push_back(name);
+        throw PartError(key, fmt::format("the part's file has no surface named '{}' ({})", o.place.surface,
+                                         names.empty() ? std::string("it names none")
+                                                       : fmt::format("it names '{}'", fmt::join(names, "', '"))));
+      }
+      o.faces.insert(named->second.begin(), named->second.end());
+    }
+    if (o.place.is_port()) {
+      const SurfaceSide side = side_of_surface(mesh, o.place.centre);
+      const double r = o.place.radius;
+      if (o.place.shape == PartPlaceShape::sphere_port && !(side.inside && side.distance > r))
+        throw PartError(key, fmt::format("the port's sphere (centre {}, radius {:.4g} {}) does not lie inside the part",
+                                         in_unit(o.place.centre, unit), r / unit.metres, unit.name));
+      if (o.place.shape == PartPlaceShape::hemisphere_port && !(side.distance <= spacing))
+        throw PartError(key, fmt::format("the hemisphere's centre {} is {:.4g} {} from the part's surface: put it on a "
+                                         "wall (within a spacing)",
+                                         in_unit(o.place.centre, unit), side.distance / unit.metres, unit.name));
+      o.area = (o.place.shape == PartPlaceShape::sphere_port ? 4.0 : 2.0) * std::numbers::pi * r * r;
+      continue;
+    }
+    for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      const Vec3 &a = mesh.vertices[tri[0]], &b = mesh.vertices[tri[1]], &c = mesh.vertices[tri[2]];
+      if (o.place.shape == PartPlaceShape::surface) {
+        if (o.faces.count(mesh.face_of_triangle[t])) o.area += triangle_area(a, b, c);
+      } else if (o.place.shape == PartPlaceShape::ball || dot(outward_normal(mesh, t), o.place.normal) >= kDiscFacing) {
+        o.area += area_in_ball(a, b, c, o.place.centre, o.place.radius);
+      }
+    }
+    if (!(o.area > 0.0))
+      throw PartError(key, o.place.shape == PartPlaceShape::surface
+                               ? fmt::format("the surface '{}' has no triangles", o.place.surface)
+                               : fmt::format("no {} of the part's surface lies within {:.4g} {} of {}",
+                                             o.place.shape == PartPlaceShape::disc ? "face facing its normal" : "part",
+                                             o.place.radius / unit.metres, unit.name, in_unit(o.place.centre, unit)));
+  }
+}
+
+bool PartOpenings::covers(const PartOpening& o, Vec3 q, std::uint32_t t) const {
+  switch (o.place.shape) {
+    case PartPlaceShape::surface:
+      return o.faces.count(mesh_.face_of_triangle[t]) != 0;
+    case PartPlaceShape::disc:
+      if (dot(outward_normal(mesh_, t), o.place.normal) < kDiscFacing) return false;
+      [[fallthrough]];
+    case PartPlaceShape::ball:
+      return dot(q - o.place.centre, q - o.place.centre) <= o.place.radius * o.place.radius;
+    default:
+      return false;
+  }
+}
+
+bool PartOpenings::covers_around(const PartOpening& o, Vec3 q, std::uint32_t t) const {
+  if (!covers(o, q, t)) return false;
+  // q's barycentric coordinates in t: a zero one puts q on the opposite edge.
+  const auto& tri = mesh_.triangles[t];
+  const Vec3 &a = mesh_.vertices[tri[0]], &b = mesh_.vertices[tri[1]], &c = mesh_.vertices[tri[2]];
+  const Vec3 n = cross(b - a, c - a);
+  const double whole = dot(n, n);
+  const double weight[3] = {dot(cross(c - b, q - b), n) / whole, dot(cross(a - c, q - c), n) / whole,
+                            dot(cross(b - a, q - a), n) / whole};
+  constexpr double kOnEdge = 1e-9;
+  for (int v = 0; v < 3; ++v) {
+    if (weight[v] > kOnEdge) continue;
+    const int edge = (v + 1) % 3;  // the edge opposite vertex v runs from vertex v + 1 to v + 2
+    if (!covers(o, q, neighbour_[t][static_cast<std::size_t>(edge)])) return false;
+  }
+  return true;
+}
+
+int PartOpenings::at(Vec3 q, std::uint32_t t) const {
+  for (std::size_t k = 0; k < openings_.size(); ++k)
+    if (covers_around(openings_[k], q, t)) return static_cast<int>(k);
+  return -1;
+}
+
+int PartOpenings::port_at(Vec3 p) const {
+  for (std::size_t k = 0; k < gates_; ++k) {
+    const PartPlace& place = openings_[k].place;
+    if (place.is_port() && dot(p - place.centre, p - place.centre) < place.radius * place.radius)
+      return static_cast<int>(k);
+  }
+  return -1;
+}
+
+}  // namespace lcmsph
