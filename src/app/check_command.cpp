@@ -72,10 +72,16 @@ void print_preform(const Case& c) {
 
 }  // namespace
 
-int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force) {
+int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force,
+                  const std::string& seeding_dir) {
   const std::optional<Case> c = load_validated_case(case_file, overrides);
   if (!c) return 2;
-  if (c->simulation.dimension == 3) return check_part_command(*c, case_file, overrides);
+  if (c->simulation.dimension == 3) return check_part_command(*c, case_file, overrides, seeding_dir);
+  if (!seeding_dir.empty()) {
+    fmt::print(stderr, "error: --write-seeding {}: only for a 3D part (simulation.dimension = 3); a 2D run's "
+                       "particles are in its snapshots\n", seeding_dir);
+    return 2;
+  }
   bool refused = false;
   const RunCost cost = costly_case_check(*c, case_file, overrides, "", force, refused);  // before seeding anything
   if (refused) return 2;

@@ -10,6 +10,8 @@
 #include "case/case_key_source.hpp"
 #include "geometry/part_boundary.hpp"
 #include "geometry/part_seeding.hpp"
+#include "output/part_vtp.hpp"
+#include "common/output_error.hpp"
 
 namespace lcmsph::app {
 
@@ -50,7 +52,8 @@ void print_openings(const Case& c, const PartOpenings& openings, const std::vect
 
 }  // namespace
 
-int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides) {
+int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides,
+                       const std::string& seeding_dir) {
   const auto start = std::chrono::steady_clock::now();
   SeededPart part;
   std::optional<PartOpenings> openings;
@@ -85,6 +88,14 @@ int check_part_command(const Case& c, const std::string& case_file, const std::v
   for (const auto& [name, faces] : part.surface.named_surfaces)
     fmt::print("  named surface      '{}' ({} face(s))\n", name, faces.size());
   fmt::print("  read and seeded in {:.2f} s\n", seconds);
+  if (seeding_dir.empty()) return 0;
+  try {
+    write_part_seeding(seeding_dir, part, *openings, boundary);
+  } catch (const OutputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 4;
+  }
+  fmt::print("  seeding written    {}/seeding.vtp, {}/surface.vtp\n", seeding_dir, seeding_dir);
   return 0;
 }
 

@@ -31,8 +31,11 @@ int run_command(const RunArguments& args);
 int plot_command(const std::string& out_dir, const std::string& figure_dir);
 int compare_command(const CompareArguments& args);
 int python_tool(const std::vector<std::string>& arguments);
-int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force);
+// `seeding_dir`: where a 3D part's seeding goes for ParaView ("" for nowhere; refused for a 2D case).
+int check_command(const std::string& case_file, const std::vector<std::string>& overrides, bool force,
+                  const std::string& seeding_dir = "");
 // check_command's part for a 3D case (check_part.cpp).
-int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides);
+int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides,
+                       const std::string& seeding_dir);
 
 }  // namespace lcmsph::app

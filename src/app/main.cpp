@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   bool check_force = false;
   check->add_flag("--force", check_force, "report the case even when its estimated cost is beyond this machine");
+  std::string check_seeding;
+  check->add_option("--write-seeding", check_seeding,
+                    "a 3D part: write its seeding (seeding.vtp, surface.vtp) into this directory for ParaView");
 
   std::string plot_dir, plot_figures;
   CLI::App* plot = cli.add_subcommand("plot", "draw the figures of a run (PNG, into OUT_DIR/figures)");
@@ -59,7 +62,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (*run) return lcmsph::app::run_command(run_args);
-  if (*check) return lcmsph::app::check_command(check_case, check_overrides, check_force);
+  if (*check) return lcmsph::app::check_command(check_case, check_overrides, check_force, check_seeding);
   if (*plot) return lcmsph::app::plot_command(plot_dir, plot_figures);
   if (*compare) return lcmsph::app::compare_command(compare_args);
   return 2;

@@ -182,6 +182,23 @@ TEST(CadPart, AWallThinnerThanThreeSpacingsGivesItsThicknessAndTheSpacingThatRes
   EXPECT_NE(r.output.find("sph.spacing = 0.00133 m or less resolves it"), std::string::npos) << r.output;
 }
 
+TEST(CadPart, CheckWritesTheSeedingForParaViewOnlyForA3DPart) {
+  TempDir dir;
+  CommandResult r = run_lcmsph({"check", kExample, "--write-seeding", (dir.path() / "seeding").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"seeding.vtp", "surface.vtp"}) {
+    const std::string text = read_text(dir.path() / "seeding" / file);
+    EXPECT_EQ(text.rfind("<?xml", 0), 0u) << file;
+    EXPECT_NE(text.find("</VTKFile>"), std::string::npos) << file;
+  }
+  EXPECT_NE(read_text(dir.path() / "seeding" / "seeding.vtp").find("NumberOfPoints=\""), std::string::npos);
+  r = run_lcmsph({"check", std::string(LCMSPH_TEST_DATA) + "/strip_short.toml", "--write-seeding",
+                  (dir.path() / "flat").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("only for a 3D part"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "flat"));
+}
+
 TEST(CadPart, RunningAPartIsRefusedUntilThe3DSolversExist) {
   TempDir dir;
   const CommandResult r = run_lcmsph({"run", kExample, "--out", (dir.path() / "out").string()});
