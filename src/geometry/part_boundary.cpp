@@ -44,6 +44,8 @@ class NodeSet {
   std::vector<std::uint64_t> bits_;
 };
 
+constexpr std::int32_t kNotInBand = -2;
+
 int index_below(double coordinate, double origin, double dx) {
   return static_cast<int>(std::floor((coordinate - origin) / dx - 0.5));
 }
@@ -62,8 +64,9 @@ std::vector<BoundaryNode> outside_band(const SeededPart& part, const PartOpening
   }
   NodeSet inside(first, count), visited(first, count);
   for (const auto& n : part.nodes) inside.insert(n);
-  const TriangleBins bins(mesh, std::max(dx, band));
-  std::vector<BoundaryNode> nodes;
+  // The candidates first (each node once, by the boxes of the triangles near it), in one pass; then their
+  // nearest surface points, in parallel.
+  std::vector<std::array<int, 3>> candidates;
   for (const auto& tri : mesh.triangles) {
     std::array<int, 3> from{}, to{};
     for (int a = 0; a < 3; ++a) {
@@ -76,14 +79,25 @@ std::vector<BoundaryNode> outside_band(const SeededPart& part, const PartOpening
       for (int j = from[1]; j <= to[1]; ++j)
         for (int i = from[0]; i <= to[0]; ++i) {
           const std::array<int, 3> n{i, j, k};
-          if (inside.contains(n) || !visited.insert(n)) continue;
-          const Vec3 p = lattice.node(n);
-          const NearestSurfacePoint q = nearest_surface_point(mesh, bins, p, band * (1.0 + 1e-12));
-          if (q.triangle < 0 || q.distance <= 0.0) continue;
-          const auto t = static_cast<std::uint32_t>(q.triangle);
-          nodes.push_back({n, openings.at(q.point, t), q.distance, (1.0 / q.distance) * (q.point - p)});
+          if (!inside.contains(n) && visited.insert(n)) candidates.push_back(n);
         }
   }
+  const TriangleBins bins(mesh, std::max(dx, band));
+  std::vector<BoundaryNode> found(candidates.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const Vec3 p = lattice.node(candidates[c]);
+    const NearestSurfacePoint q = nearest_surface_point(mesh, bins, p, band * (1.0 + 1e-12));
+    if (q.triangle < 0 || q.distance <= 0.0) {
+      found[c].opening = kNotInBand;
+      continue;
+    }
+    found[c] = {candidates[c], openings.at(q.point, static_cast<std::uint32_t>(q.triangle)), q.distance,
+                (1.0 / q.distance) * (q.point - p)};
+  }
+  std::vector<BoundaryNode> nodes;
+  for (const BoundaryNode& b : found)
+    if (b.opening != kNotInBand) nodes.push_back(b);
   std::sort(nodes.begin(), nodes.end(), [](const BoundaryNode& a, const BoundaryNode& b) {
     return std::array{a.node[2], a.node[1], a.node[0]} < std::array{b.node[2], b.node[1], b.node[0]};
   });
