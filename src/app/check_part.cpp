@@ -26,6 +26,9 @@ std::string describe_place(const PartOpening& o, const LengthUnit& unit) {
     case PartPlaceShape::surface: return fmt::format("the surface '{}'", p.surface);
     case PartPlaceShape::ball: return fmt::format("the surface within {:.4g} {} of {}", r, unit.name, at);
     case PartPlaceShape::disc: return fmt::format("a disc of radius {:.4g} {} at {}", r, unit.name, at);
+    case PartPlaceShape::rectangle:
+      return fmt::format("a rectangle of {:.4g} x {:.4g} {} at {}", p.length / unit.metres, p.width / unit.metres,
+                         unit.name, at);
     case PartPlaceShape::sphere_port: return fmt::format("a spherical port of radius {:.4g} {} at {}", r, unit.name, at);
     case PartPlaceShape::hemisphere_port: return fmt::format("a hemispherical port of radius {:.4g} {} at {}", r, unit.name, at);
   }

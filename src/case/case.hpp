@@ -118,15 +118,18 @@ struct MoldGeometry {
 
 // Where a gate or vent of a 3D part is (simulation.dimension = 3): a named surface of the part's file;
 // the part's surface within a ball (a point with a radius), or within it and facing `normal` (a disc on
-// a face); or, for a gate, a port cut out of the part: a sphere inside it, or a hemisphere on a wall
-// (the sphere centred on the wall's surface, its half inside the part).
-enum class PartPlaceShape { surface, ball, disc, sphere_port, hemisphere_port };
+// a face), or facing `normal` within a rectangle (`length` along `along`, `width` across it, centred on
+// `centre`, as deep as it is long); or, for a gate, a port cut out of the part: a sphere inside it, or a
+// hemisphere on a wall (the sphere centred on the wall's surface, its half inside the part).
+enum class PartPlaceShape { surface, ball, disc, rectangle, sphere_port, hemisphere_port };
 struct PartPlace {
   PartPlaceShape shape = PartPlaceShape::surface;
   std::string surface = {};                // shape surface: the name
   Vec3 centre = {};                        // m
   double radius = 0.0;                     // m
-  Vec3 normal = {};                        // unit; shape disc: the face's outward normal
+  Vec3 normal = {};                        // unit; shapes disc and rectangle: the face's outward normal
+  Vec3 along = {};                         // unit, normal to `normal`; shape rectangle: its length's direction
+  double length = 0.0, width = 0.0;        // m; shape rectangle
   bool is_port() const { return shape == PartPlaceShape::sphere_port || shape == PartPlaceShape::hemisphere_port; }
 };
 

@@ -25,9 +25,10 @@ const std::vector<TableSchema>& all_tables() {
       {"air", false, {"ambient_pressure", "trapped"}},
       {"mold", false, {"outline", "hole", "file", "unit"}},
       {"mold.hole", true, {"name", "centre", "center", "radius", "points"}},
-      {"gate", true, {"name", "from", "to", "hole", "surface", "centre", "center", "radius", "normal", "port", "velocity",
+      {"gate", true, {"name", "from", "to", "hole", "surface", "centre", "center", "radius", "normal", "size", "along", "port", "velocity",
                       "pressure", "open_at", "open_when", "close_at", "close_when"}},
-      {"vent", true, {"name", "from", "to", "surface", "centre", "center", "radius", "normal", "close_at", "close_when"}},
+      {"vent", true, {"name", "from", "to", "surface", "centre", "center", "radius", "normal", "size", "along", "close_at",
+                      "close_when"}},
       {"sensor", true, {"name", "at"}},
       {"output", false, {"snapshots", "snapshot_interval", "checkpoint_interval", "checkpoint_wall_interval"}},
   };

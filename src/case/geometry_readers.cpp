@@ -133,7 +133,7 @@ double read_drive_value(const TableReader& gate, const char* key, std::vector<Ve
 
 // The keys that place a gate or vent on a 3D part, refused in 2D.
 void reject_part_place_keys(const TableReader& entry) {
-  for (const char* key : {"surface", "centre", "center", "radius", "normal", "port"})
+  for (const char* key : {"surface", "centre", "center", "radius", "normal", "size", "along", "port"})
     if (entry.find(key) != nullptr)
       entry.fail(key, "places a gate or vent on a 3D part (simulation.dimension = 3); a 2D one is given by from and "
                       "to (or hole)");

@@ -13,18 +13,38 @@
 namespace lcmsph::case_detail {
 namespace {
 
-// centre (or center) and radius of a primitive.
-void read_centre_and_radius(const TableReader& entry, PartPlace& place) {
+void read_centre(const TableReader& entry, PartPlace& place) {
   if (entry.find("centre") && entry.find("center")) entry.fail("center", "give 'centre' or 'center', not both");
   place.centre = entry.point3(entry.find("center") ? "center" : "centre");
-  place.radius = entry.number("radius", Interval::positive());
 }
 
-Vec3 read_unit_normal(const TableReader& entry) {
-  const Vec3 n = entry.point3("normal");
+Vec3 read_unit_vector(const TableReader& entry, const char* key) {
+  const Vec3 n = entry.point3(key);
   const double length = norm(n);
-  if (!(length > 0.0)) entry.fail("normal", "must not be [0, 0, 0]");
+  if (!(length > 0.0)) entry.fail(key, "must not be [0, 0, 0]");
   return (1.0 / length) * n;
+}
+
+// size = [length, width] along `along` and across it, on the face facing `normal`.
+void read_rectangle(const TableReader& entry, PartPlace& place) {
+  if (entry.find("radius")) entry.fail("radius", "a rectangle is given by size = [length, width], not a radius");
+  if (entry.find("port")) entry.fail("port", "a port is a sphere or a hemisphere, not a rectangle");
+  place.shape = PartPlaceShape::rectangle;
+  place.normal = read_unit_vector(entry, "normal");
+  const Vec3 along = read_unit_vector(entry, "along");
+  const Vec3 in_plane = along - dot(along, place.normal) * place.normal;  // along, made normal to `normal`
+  if (!(norm(in_plane) > 1e-6)) entry.fail("along", "must not be parallel to normal");
+  place.along = (1.0 / norm(in_plane)) * in_plane;
+  const Vec3 size = [&] {
+    const TomlValue* value = entry.find("size");
+    if (value == nullptr || !value->is_array() || value->as_array().size() != 2)
+      entry.fail("size", "expected [length, width] in m, along `along` and across it");
+    const Vec2 lw = entry.point("size");
+    return Vec3{lw.x, lw.y, 0.0};
+  }();
+  if (!(size.x > 0.0) || !(size.y > 0.0)) entry.fail("size", "both sides must be > 0");
+  place.length = size.x;
+  place.width = size.y;
 }
 
 // surface = "NAME"; or centre and radius (a ball), with normal (a disc); gates also port = "sphere" or
@@ -35,12 +55,12 @@ PartPlace read_part_place(const TableReader& entry, bool gate) {
       entry.fail(key, "a gate or vent of a 3D part is given by surface = \"NAME\" (a named surface of the part's "
                       "file) or by centre and radius (the surface within it), not by from, to or hole");
   const bool named = entry.find("surface") != nullptr;
-  const bool primitive = entry.find("centre") || entry.find("center") || entry.find("radius");
+  const bool primitive = entry.find("centre") || entry.find("center") || entry.find("radius") || entry.find("size");
   if (named && primitive) entry.fail("surface", "give either surface = \"NAME\" or centre and radius, not both");
   PartPlace place;
   if (named) {
-    for (const char* key : {"normal", "port"})
-      if (entry.find(key)) entry.fail(key, "goes with centre and radius, not with surface");
+    for (const char* key : {"normal", "along", "port"})
+      if (entry.find(key)) entry.fail(key, "goes with centre and radius (or size), not with surface");
     place.shape = PartPlaceShape::surface;
     place.surface = entry.string("surface");
     if (place.surface.empty()) entry.fail("surface", "give the name of a surface of the part's file");
@@ -48,13 +68,19 @@ PartPlace read_part_place(const TableReader& entry, bool gate) {
   }
   if (!primitive)
     entry.fail_table(fmt::format("a {} of a 3D part needs surface = \"NAME\" (a named surface of the part's file) "
-                                 "or centre = [x, y, z] and radius (the part's surface within that distance){}",
+                                 "or centre = [x, y, z] and radius (the part's surface within that distance; with normal, a "
+                                 "disc) or centre, normal, along and size (a rectangle){}",
                                  gate ? "gate" : "vent", gate ? ", or a port: port = \"sphere\" with them" : ""));
-  read_centre_and_radius(entry, place);
+  read_centre(entry, place);
+  if (entry.find("size") || entry.find("along")) {
+    read_rectangle(entry, place);
+    return place;
+  }
+  place.radius = entry.number("radius", Interval::positive());
   place.shape = PartPlaceShape::ball;
   if (entry.find("normal")) {
     place.shape = PartPlaceShape::disc;
-    place.normal = read_unit_normal(entry);
+    place.normal = read_unit_vector(entry, "normal");
   }
   if (gate && entry.find("port")) {
     if (entry.find("normal")) entry.fail("normal", "a port is a sphere or a hemisphere: it takes no normal");

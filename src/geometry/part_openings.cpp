@@ -13,7 +13,7 @@
 namespace lcmsph {
 namespace {
 
-constexpr double kDiscFacing = 0.70710678118654752;  // a disc takes the faces within 45 degrees of its normal
+constexpr double kDiscFacing = 0.70710678118654752;  // a disc or rectangle takes the faces within 45 degrees of its normal
 
 Vec3 outward_normal(const SurfaceMesh& mesh, std::uint32_t t) {
   const auto& tri = mesh.triangles[t];
@@ -46,18 +46,57 @@ SurfaceSide side_of_surface(const SurfaceMesh& mesh, Vec3 p) {
   return best;
 }
 
+// Why an opening of `place` covers none of the part's surface.
+std::string uncovered(const PartPlace& place, const LengthUnit& unit) {
+  switch (place.shape) {
+    case PartPlaceShape::surface:
+      return fmt::format("the surface '{}' has no triangles", place.surface);
+    case PartPlaceShape::rectangle:
+      return fmt::format("no face facing its normal of the part's surface lies within the rectangle ({:.4g} x {:.4g} {}) "
+                         "at {}",
+                         place.length / unit.metres, place.width / unit.metres, unit.name, in_unit(place.centre, unit));
+    default:
+      return fmt::format("no {} of the part's surface lies within {:.4g} {} of {}",
+                         place.shape == PartPlaceShape::disc ? "face facing its normal" : "part",
+                         place.radius / unit.metres, unit.name, in_unit(place.centre, unit));
+  }
+}
+
 }  // namespace
 
-double area_in_ball(Vec3 a, Vec3 b, Vec3 c, Vec3 centre, double radius, int depth) {
-  const double r2 = radius * radius;
-  const auto inside = [&](Vec3 p) { return dot(p - centre, p - centre) <= r2; };
-  if (inside(a) && inside(b) && inside(c)) return triangle_area(a, b, c);  // the ball is convex
-  const Vec3 q = closest_point_on_triangle(centre, a, b, c);
-  if (!inside(q)) return 0.0;
-  if (depth == 0) return inside((1.0 / 3.0) * (a + b + c)) ? triangle_area(a, b, c) : 0.0;
+bool in_region(const PartPlace& place, Vec3 p) {
+  const Vec3 d = p - place.centre;
+  if (place.shape != PartPlaceShape::rectangle) return dot(d, d) <= place.radius * place.radius;
+  const Vec3 across = cross(place.normal, place.along);
+  const double depth = 0.5 * std::max(place.length, place.width);
+  return std::abs(dot(d, place.along)) <= 0.5 * place.length && std::abs(dot(d, across)) <= 0.5 * place.width &&
+         std::abs(dot(d, place.normal)) <= depth;
+}
+
+double region_reach(const PartPlace& place) {
+  if (place.shape != PartPlaceShape::rectangle) return place.radius;
+  const double depth = 0.5 * std::max(place.length, place.width);
+  return std::sqrt(0.25 * place.length * place.length + 0.25 * place.width * place.width + depth * depth);
+}
+
+namespace {
+
+double area_in_region(Vec3 a, Vec3 b, Vec3 c, const PartPlace& place, double reach, double leaf) {
+  if (in_region(place, a) && in_region(place, b) && in_region(place, c)) return triangle_area(a, b, c);  // convex
+  const Vec3 q = closest_point_on_triangle(place.centre, a, b, c);
+  if (dot(q - place.centre, q - place.centre) > reach * reach) return 0.0;
+  if (std::max({norm(b - a), norm(c - b), norm(a - c)}) < leaf)
+    return in_region(place, (1.0 / 3.0) * (a + b + c)) ? triangle_area(a, b, c) : 0.0;
   const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-  return area_in_ball(a, ab, ca, centre, radius, depth - 1) + area_in_ball(ab, b, bc, centre, radius, depth - 1) +
-         area_in_ball(ca, bc, c, centre, radius, depth - 1) + area_in_ball(ab, bc, ca, centre, radius, depth - 1);
+  return area_in_region(a, ab, ca, place, reach, leaf) + area_in_region(ab, b, bc, place, reach, leaf) +
+         area_in_region(ca, bc, c, place, reach, leaf) + area_in_region(ab, bc, ca, place, reach, leaf);
+}
+
+}  // namespace
+
+double area_in_region(Vec3 a, Vec3 b, Vec3 c, const PartPlace& place) {
+  const double reach = region_reach(place);
+  return area_in_region(a, b, c, place, reach, 1e-3 * reach);
 }
 
 PartOpenings::PartOpenings(const SurfaceMesh& mesh, const std::vector<GateSpec>& gates,
@@ -99,15 +138,10 @@ PartOpenings::PartOpenings(const SurfaceMesh& mesh, const std::vector<GateSpec>&
       if (o.place.shape == PartPlaceShape::surface) {
         if (o.faces.count(mesh.face_of_triangle[t])) o.area += triangle_area(a, b, c);
       } else if (o.place.shape == PartPlaceShape::ball || dot(outward_normal(mesh, t), o.place.normal) >= kDiscFacing) {
-        o.area += area_in_ball(a, b, c, o.place.centre, o.place.radius);
+        o.area += area_in_region(a, b, c, o.place);
       }
     }
-    if (!(o.area > 0.0))
-      throw PartError(key, o.place.shape == PartPlaceShape::surface
-                               ? fmt::format("the surface '{}' has no triangles", o.place.surface)
-                               : fmt::format("no {} of the part's surface lies within {:.4g} {} of {}",
-                                             o.place.shape == PartPlaceShape::disc ? "face facing its normal" : "part",
-                                             o.place.radius / unit.metres, unit.name, in_unit(o.place.centre, unit)));
+    if (!(o.area > 0.0)) throw PartError(key, uncovered(o.place, unit));
   }
 }
 
@@ -116,10 +150,11 @@ bool PartOpenings::covers(const PartOpening& o, Vec3 q, std::uint32_t t) const {
     case PartPlaceShape::surface:
       return o.faces.count(mesh_.face_of_triangle[t]) != 0;
     case PartPlaceShape::disc:
+    case PartPlaceShape::rectangle:
       if (dot(outward_normal(mesh_, t), o.place.normal) < kDiscFacing) return false;
       [[fallthrough]];
     case PartPlaceShape::ball:
-      return dot(q - o.place.centre, q - o.place.centre) <= o.place.radius * o.place.radius;
+      return in_region(o.place, q);
     default:
       return false;
   }

@@ -50,8 +50,16 @@ class PartOpenings {
   std::size_t gates_ = 0;
 };
 
-// The area of triangle abc within the ball (centre, radius): whole triangles inside or outside at once,
-// the others split in four, to `depth` levels, their leaves counted by their centroids.
-double area_in_ball(Vec3 a, Vec3 b, Vec3 c, Vec3 centre, double radius, int depth = 7);
+// Whether p lies in the region an opening of a primitive shape takes its surface from: the ball of a
+// ball or a disc; the box of a rectangle (its length and width, as deep as half its longer side on
+// either side of its plane). Such a region is convex and lies within region_reach() of the centre.
+bool in_region(const PartPlace& place, Vec3 p);
+double region_reach(const PartPlace& place);
+
+// The area of triangle abc within the region of `place`: whole triangles inside or outside at once, the
+// others split in four until their edges are shorter than 1e-3 of the region's reach, these leaves
+// counted by their centroids. The leaves along the region's rim err by half a leaf at most, so the
+// area is good to about 1e-3 of the region's (a disc of radius r: 2 pi r x 0.5e-3 r against pi r^2).
+double area_in_region(Vec3 a, Vec3 b, Vec3 c, const PartPlace& place);
 
 }  // namespace lcmsph

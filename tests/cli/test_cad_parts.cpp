@@ -229,6 +229,9 @@ TEST(CadPart, TwoDAndThreeDKeepTheirOwnMoldKeys) {
   r = run_lcmsph({"check", (dir.path() / "zoned.toml").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("[[zone]] entries of a 3D part are not available yet"), std::string::npos) << r.output;
+  r = run_lcmsph({"check", kExample, "--set", "vent.far_end.size=[0.2, 0.05]", "--set", "vent.far_end.along=[0, 1, 0]"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("a rectangle is given by size = [length, width], not a radius"), std::string::npos) << r.output;
   r = run_lcmsph({"check", strip, "--set", "gate.inlet.surface=top"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("places a gate or vent on a 3D part"), std::string::npos) << r.output;

@@ -98,6 +98,32 @@ TEST(PartOpenings, ADiscOnAFaceABallAtACornerAndANamedFaceCoverTheirExactAreas) 
   }
 }
 
+TEST(PartOpenings, ARectangleOnAFaceCoversItsAreaAndOnlyTheFaceItFaces) {
+  const double dx = 1e-3;
+  SeededPart part = box_part(dx);
+  // 8 x 3 spacings turned 30 degrees about z, in the middle of the top face.
+  const Vec3 along{std::cos(kPi / 6), std::sin(kPi / 6), 0.0};
+  PartPlace rectangle{PartPlaceShape::rectangle, "", {10 * dx, 6 * dx, 8 * dx}, 0.0, {0, 0, 1}};
+  rectangle.along = along;
+  rectangle.length = 8 * dx;
+  rectangle.width = 3 * dx;
+  const PartOpenings inside(part.surface, {gate("r", rectangle)}, {}, kM, dx);
+  EXPECT_NEAR(inside.all()[0].area / (8 * dx * 3 * dx), 1.0, 2e-3);
+  // Across the top face's edge at x = 20 dx: only its half on the top face, not the side face.
+  rectangle.centre = {20 * dx, 6.5 * dx, 8 * dx};
+  rectangle.along = {1, 0, 0};
+  const PartOpenings edge(part.surface, {gate("r", rectangle)}, {}, kM, dx);
+  EXPECT_NEAR(edge.all()[0].area / (4 * dx * 3 * dx), 1.0, 2e-3);
+  std::size_t buffer = 0;
+  for (const BoundaryNode& b : seed_part_boundary(part, edge, 3)) {
+    if (b.opening != 0) continue;
+    ++buffer;
+    const Vec3 p = part.lattice.node(b.node);
+    EXPECT_TRUE(p.z > 8 * dx && p.x > 16 * dx && p.x < 20 * dx && std::abs(p.y - 6.5 * dx) < 1.5 * dx) << p.x << " " << p.y;
+  }
+  EXPECT_EQ(buffer, 4u * 3u * 3u);  // the 4 x 3 lines of nodes straight above its half on the face, 3 deep
+}
+
 // The Euclidean distance from p to the box [0, hi].
 double distance_to_box(Vec3 p, Vec3 hi) {
   double d2 = 0.0;
