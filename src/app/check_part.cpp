@@ -11,6 +11,7 @@
 #include "geometry/part_boundary.hpp"
 #include "geometry/part_seeding.hpp"
 #include "output/part_vtp.hpp"
+#include "solvers/derived_parameters.hpp"
 #include "common/output_error.hpp"
 
 namespace lcmsph::app {
@@ -61,8 +62,7 @@ int check_part_command(const Case& c, const std::string& case_file, const std::v
   SeededPart part;
   std::optional<PartOpenings> openings;
   std::vector<BoundaryNode> boundary;
-  const int layers = c.sph.wall_layers > 0 ? c.sph.wall_layers
-                                           : static_cast<int>(std::ceil(2.0 * c.sph.smoothing_ratio - 1e-9));
+  const int layers = wall_layers(c.sph);
   try {
     part = seed_part(c.mold, c.sph.spacing);
     openings.emplace(part.surface, c.gates, c.vents, c.mold.unit, c.sph.spacing);

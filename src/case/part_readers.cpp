@@ -35,16 +35,13 @@ void read_rectangle(const TableReader& entry, PartPlace& place) {
   const Vec3 in_plane = along - dot(along, place.normal) * place.normal;  // along, made normal to `normal`
   if (!(norm(in_plane) > 1e-6)) entry.fail("along", "must not be parallel to normal");
   place.along = (1.0 / norm(in_plane)) * in_plane;
-  const Vec3 size = [&] {
-    const TomlValue* value = entry.find("size");
-    if (value == nullptr || !value->is_array() || value->as_array().size() != 2)
-      entry.fail("size", "expected [length, width] in m, along `along` and across it");
-    const Vec2 lw = entry.point("size");
-    return Vec3{lw.x, lw.y, 0.0};
-  }();
-  if (!(size.x > 0.0) || !(size.y > 0.0)) entry.fail("size", "both sides must be > 0");
-  place.length = size.x;
-  place.width = size.y;
+  const TomlValue* size = entry.find("size");
+  if (size == nullptr || !size->is_array() || size->as_array().size() != 2)
+    entry.fail("size", "expected [length, width] in m, along `along` and across it");
+  const Vec2 sides = entry.point("size");
+  if (!(sides.x > 0.0) || !(sides.y > 0.0)) entry.fail("size", "both sides must be > 0");
+  place.length = sides.x;
+  place.width = sides.y;
 }
 
 // surface = "NAME"; or centre and radius (a ball), with normal (a disc); gates also port = "sphere" or

@@ -8,6 +8,13 @@
 
 namespace lcmsph {
 
+int support_layers(const SphSettings& sph) {
+  const double support = 2.0 * (sph.smoothing_ratio * sph.spacing);  // 2 h, as DerivedParameters::support
+  return static_cast<int>(std::ceil(support / sph.spacing - 1e-9));
+}
+
+int wall_layers(const SphSettings& sph) { return sph.wall_layers > 0 ? sph.wall_layers : support_layers(sph); }
+
 double lattice_gradient_moment(KernelType type, double ratio) {
   const Kernel kernel(type, ratio, 2);  // dx = 1
   const int reach = static_cast<int>(std::ceil(2.0 * ratio)) + 1;
@@ -118,9 +125,8 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold) {
   m.gradient_correction = 1.0 / d.gradient_moment;
 
   d.support = 2.0 * m.smoothing_length;
-  const int cover = static_cast<int>(std::ceil(d.support / m.spacing - 1e-9));
-  d.wall_layers = c.sph.wall_layers > 0 ? c.sph.wall_layers : cover;
-  d.inlet_layers = cover + 1;
+  d.wall_layers = wall_layers(c.sph);
+  d.inlet_layers = support_layers(c.sph) + 1;
 
   // The preform's extremes over the bulk and the zones, each region by its smaller principal value for
   // the drag (the stiffest: sound speed, time step) and its larger for the fastest flow (velocity scale).

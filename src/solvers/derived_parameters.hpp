@@ -53,4 +53,9 @@ DerivedParameters derive_parameters(const Case& c, const Mold& mold);
 // sum over a lattice of spacing dx of dx^2 (x_j - x_i)_x dW/dx_i (the xx gradient moment; 1 is exact).
 double lattice_gradient_moment(KernelType type, double smoothing_ratio);
 
+// The lattice layers that cover the kernel's support, 2 h: ceil(2 smoothing_ratio).
+int support_layers(const SphSettings& sph);
+// sph.wall_layers, or support_layers() where it is 0 (its default).
+int wall_layers(const SphSettings& sph);
+
 }  // namespace lcmsph
