@@ -20,8 +20,7 @@ namespace {
 
 std::string describe_place(const PartOpening& o, const LengthUnit& unit) {
   const PartPlace& p = o.place;
-  const Vec3 c = (1.0 / unit.metres) * p.centre;
-  const std::string at = fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", c.x, c.y, c.z, unit.name);
+  const std::string at = in_unit(p.centre, unit);
   const double r = p.radius / unit.metres;
   switch (p.shape) {
     case PartPlaceShape::surface: return fmt::format("the surface '{}'", p.surface);

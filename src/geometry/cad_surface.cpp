@@ -100,6 +100,11 @@ int run_helper(const std::vector<std::string>& args, double time_limit_s) {
 
 }  // namespace
 
+std::string in_unit(Vec3 p, const LengthUnit& unit) {
+  const Vec3 q = (1.0 / unit.metres) * p;
+  return fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", q.x, q.y, q.z, unit.name);
+}
+
 Vec3 SurfaceMesh::lower() const {
   Vec3 low{INFINITY, INFINITY, INFINITY};
   for (const Vec3& v : vertices)

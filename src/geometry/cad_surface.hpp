@@ -28,6 +28,9 @@ struct CadExtentError : CadError {
   Vec3 extent;  // m, by the unit the case gives
 };
 
+// "(x, y, z) mm": a point of the part in the unit of its file, for messages.
+std::string in_unit(Vec3 p, const LengthUnit& unit);
+
 // The range of plausible part sizes (the largest extent), in metres.
 inline constexpr double kMinPartSize = 1e-3;
 inline constexpr double kMaxPartSize = 20.0;

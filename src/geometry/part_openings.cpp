@@ -24,11 +24,6 @@ Vec3 outward_normal(const SurfaceMesh& mesh, std::uint32_t t) {
 
 double triangle_area(Vec3 a, Vec3 b, Vec3 c) { return 0.5 * norm(cross(b - a, c - a)); }
 
-std::string in_unit(Vec3 p, const LengthUnit& unit) {
-  const Vec3 q = (1.0 / unit.metres) * p;
-  return fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", q.x, q.y, q.z, unit.name);
-}
-
 // The distance from p to the surface, and whether p is inside the part (the nearest triangle's outward
 // normal points away from it).
 struct SurfaceSide {

@@ -10,11 +10,6 @@
 namespace lcmsph {
 namespace {
 
-std::string in_unit(Vec3 p, const LengthUnit& unit) {
-  const Vec3 q = (1.0 / unit.metres) * p;
-  return fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", q.x, q.y, q.z, unit.name);
-}
-
 PartError implausible_size(Vec3 extent, const MoldGeometry& mold) {
   const double largest = std::max({extent.x, extent.y, extent.z});
   const Vec3 in_file = (1.0 / mold.unit.metres) * extent;
