@@ -105,6 +105,17 @@ std::string in_unit(Vec3 p, const LengthUnit& unit) {
   return fmt::format("({:.4g}, {:.4g}, {:.4g}) {}", q.x, q.y, q.z, unit.name);
 }
 
+Box3 triangle_box(const SurfaceMesh& mesh, std::size_t t) {
+  const auto& tri = mesh.triangles[t];
+  Box3 box{mesh.vertices[tri[0]], mesh.vertices[tri[0]]};
+  for (int v = 1; v < 3; ++v)
+    for (int a = 0; a < 3; ++a) {
+      box.low[a] = std::min(box.low[a], mesh.vertices[tri[v]][a]);
+      box.high[a] = std::max(box.high[a], mesh.vertices[tri[v]][a]);
+    }
+  return box;
+}
+
 Vec3 SurfaceMesh::lower() const {
   Vec3 low{INFINITY, INFINITY, INFINITY};
   for (const Vec3& v : vertices)

@@ -46,6 +46,12 @@ struct SurfaceMesh {
   Vec3 upper() const;
 };
 
+// The bounding box of triangle t of `mesh`.
+struct Box3 {
+  Vec3 low, high;
+};
+Box3 triangle_box(const SurfaceMesh& mesh, std::size_t t);
+
 // The helper's answer (its "lcmsph-surface" document, lengths in the file's unit) in metres. Throws
 // CadExtentError for an answer that the part's size is implausible, CadError for one that says why the
 // file failed ({"error": ...}) and for any document that is not a well-formed surface (indices out of

@@ -67,13 +67,12 @@ std::vector<BoundaryNode> outside_band(const SeededPart& part, const PartOpening
   // The candidates first (each node once, by the boxes of the triangles near it), in one pass; then their
   // nearest surface points, in parallel.
   std::vector<std::array<int, 3>> candidates;
-  for (const auto& tri : mesh.triangles) {
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Box3 box = triangle_box(mesh, t);
     std::array<int, 3> from{}, to{};
     for (int a = 0; a < 3; ++a) {
-      const double low = std::min({mesh.vertices[tri[0]][a], mesh.vertices[tri[1]][a], mesh.vertices[tri[2]][a]});
-      const double high = std::max({mesh.vertices[tri[0]][a], mesh.vertices[tri[1]][a], mesh.vertices[tri[2]][a]});
-      from[a] = index_below(low - band, lattice.origin[a], dx);
-      to[a] = index_below(high + band, lattice.origin[a], dx) + 1;
+      from[a] = index_below(box.low[a] - band, lattice.origin[a], dx);
+      to[a] = index_below(box.high[a] + band, lattice.origin[a], dx) + 1;
     }
     for (int k = from[2]; k <= to[2]; ++k)
       for (int j = from[1]; j <= to[1]; ++j)

@@ -58,10 +58,10 @@ Lattice3 make_solid_lattice(const SurfaceMesh& mesh, double spacing) {
   const double snap = 1e-9 * spacing;
   for (int axis = 0; axis < 3; ++axis) {
     std::vector<double> phases;
-    for (const auto& t : mesh.triangles) {
-      const double c0 = mesh.vertices[t[0]][axis], c1 = mesh.vertices[t[1]][axis], c2 = mesh.vertices[t[2]][axis];
-      if (std::max({c0, c1, c2}) - std::min({c0, c1, c2}) > snap) continue;
-      const double phase = std::fmod(c0 - lower[axis], spacing);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const Box3 box = triangle_box(mesh, t);
+      if (box.high[axis] - box.low[axis] > snap) continue;
+      const double phase = std::fmod(mesh.vertices[mesh.triangles[t][0]][axis] - lower[axis], spacing);
       phases.push_back(std::fmod(std::round(phase / snap) * snap, spacing));
     }
     lattice.origin[axis] = lower[axis] + std::fmod(node_phase(std::move(phases), spacing) - 0.5 * spacing + spacing, spacing);
@@ -78,14 +78,16 @@ std::vector<std::array<int, 3>> solid_nodes(const SurfaceMesh& mesh, const Latti
   const int k1 = first_index_at_or_above(upper.z, lattice.origin.z, dx);
   const std::size_t lines_y = static_cast<std::size_t>(std::max(0, j1 - j0));
   std::vector<Crossing> crossings;
-  for (const auto& t : mesh.triangles) {
+  for (std::size_t n = 0; n < mesh.triangles.size(); ++n) {
+    const auto& t = mesh.triangles[n];
     const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
     const Vec3 normal = cross(b - a, c - a);
     if (normal.x == 0.0) continue;  // parallel to the lines
-    const int ja = first_index_at_or_above(std::min({a.y, b.y, c.y}), lattice.origin.y, dx);
-    const int jb = first_index_at_or_above(std::max({a.y, b.y, c.y}), lattice.origin.y, dx);
-    const int ka = first_index_at_or_above(std::min({a.z, b.z, c.z}), lattice.origin.z, dx);
-    const int kb = first_index_at_or_above(std::max({a.z, b.z, c.z}), lattice.origin.z, dx);
+    const Box3 box = triangle_box(mesh, n);
+    const int ja = first_index_at_or_above(box.low.y, lattice.origin.y, dx);
+    const int jb = first_index_at_or_above(box.high.y, lattice.origin.y, dx);
+    const int ka = first_index_at_or_above(box.low.z, lattice.origin.z, dx);
+    const int kb = first_index_at_or_above(box.high.z, lattice.origin.z, dx);
     for (int k = std::max(ka - 1, k0); k <= std::min(kb, k1 - 1); ++k) {
       for (int j = std::max(ja - 1, j0); j <= std::min(jb, j1 - 1); ++j) {
         const double py = lattice.origin.y + (j + 0.5) * dx, pz = lattice.origin.z + (k + 0.5) * dx;

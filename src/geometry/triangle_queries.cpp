@@ -44,14 +44,8 @@ double ray_distance(Vec3 p, Vec3 u, Vec3 a, Vec3 b, Vec3 c) {
 
 TriangleBins::TriangleBins(const SurfaceMesh& mesh, double cell) : cell_(cell), origin_(mesh.lower()) {
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& tri = mesh.triangles[t];
-    Vec3 low = mesh.vertices[tri[0]], high = low;
-    for (int v = 1; v < 3; ++v)
-      for (int a = 0; a < 3; ++a) {
-        low[a] = std::min(low[a], mesh.vertices[tri[v]][a]);
-        high[a] = std::max(high[a], mesh.vertices[tri[v]][a]);
-      }
-    for_cells(low, high, [&](std::uint64_t key) { bins_[key].push_back(t); });
+    const Box3 box = triangle_box(mesh, t);
+    for_cells(box.low, box.high, [&](std::uint64_t key) { bins_[key].push_back(t); });
   }
 }
 
