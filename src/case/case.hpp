@@ -49,6 +49,10 @@ struct PreformProperties {
   double permeability_2 = 0.0;     // K2, m^2 (= K1: isotropic)
   double angle_deg = 0.0;          // direction of K1, degrees counter-clockwise from x
   double forchheimer = 0.0;        // F_iner of eq. (2), dimensionless; 0 switches the term off
+  // 3D (simulation.dimension = 3): K3, m^2 (default K2), and the principal frame, K1 along axis_1 and K2
+  // along axis_2 (unit and orthogonal; default x and y), K3 along axis_1 x axis_2.
+  double permeability_3 = 0.0;
+  Vec3 axis_1{1.0, 0.0, 0.0}, axis_2{0.0, 1.0, 0.0};
   bool isotropic() const { return permeability_2 == permeability; }
 };
 

@@ -60,7 +60,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
   result.source_path = name;
   result.simulation = case_detail::read_simulation(root.table("simulation"));
   result.resin = case_detail::read_resin(root.table("resin"));
-  result.preform = case_detail::read_preform(root.table("preform"));
+  result.preform = case_detail::read_preform(root.table("preform"), result.simulation.dimension);
   const bool part = result.simulation.dimension == 3;
   if (!part) result.zones = case_detail::read_zones(root, result.preform);
   result.capillary = case_detail::read_capillary(root.table("capillary"), result.resin);

@@ -15,7 +15,8 @@ namespace lcmsph::case_detail {
 // settings_readers.cpp
 SimulationSettings read_simulation(const TableReader& simulation);
 ResinProperties read_resin(const TableReader& resin);
-PreformProperties read_preform(const TableReader& preform);
+// `dimension` 3 reads permeability_3, axis_1 and axis_2 too (and refuses angle); 2 refuses them.
+PreformProperties read_preform(const TableReader& preform, int dimension);
 // A [[zone]]'s preform: the keys it gives, the rest from the bulk [preform].
 PreformProperties read_zone_preform(const TableReader& zone, const PreformProperties& bulk);
 // The resin is needed because "auto" derives the pressure from its surface tension.

@@ -13,7 +13,7 @@ const std::vector<TableSchema>& all_tables() {
        false,
        {"solver", "dimension", "end_time", "output_interval", "fill_threshold", "gravity"}},
       {"resin", false, {"viscosity", "density", "surface_tension", "contact_angle"}},
-      {"preform", false, {"porosity", "permeability", "permeability_2", "angle", "forchheimer"}},
+      {"preform", false, {"porosity", "permeability", "permeability_2", "angle", "forchheimer", "permeability_3", "axis_1", "axis_2"}},
       {"zone", true, {"name", "points", "hole", "porosity", "permeability", "permeability_2", "angle", "forchheimer"}},
       {"zone.hole", true, {"points"}},
       {"capillary", false, {"pressure", "method"}},

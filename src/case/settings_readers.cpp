@@ -68,13 +68,40 @@ void read_permeability(const TableReader& table, PreformProperties& properties, 
   properties.angle_deg = table.number_or("angle", 0.0, Interval::closed(-360.0, 360.0));
 }
 
+// A 3D preform's K3 and principal frame: axis_1 along K1, axis_2 along K2, each normalised, and the two
+// at right angles (within 1e-6).
+void read_principal_frame(const TableReader& preform, PreformProperties& properties) {
+  if (preform.find("angle") != nullptr)
+    preform.fail("angle", "a 3D preform's K1 lies along axis_1 = [x, y, z] (and K2 along axis_2), not at an angle");
+  properties.permeability_3 = preform.number_or("permeability_3", properties.permeability_2, Interval::positive());
+  auto axis = [&](const char* key, Vec3 fallback) {
+    if (preform.find(key) == nullptr) return fallback;
+    const Vec3 a = preform.point3(key);
+    if (!(norm(a) > 0.0)) preform.fail(key, "must not be the zero vector");
+    return (1.0 / norm(a)) * a;
+  };
+  properties.axis_1 = axis("axis_1", {1.0, 0.0, 0.0});
+  properties.axis_2 = axis("axis_2", {0.0, 1.0, 0.0});
+  if (std::abs(dot(properties.axis_1, properties.axis_2)) > 1e-6)
+    preform.fail(preform.find("axis_2") != nullptr ? "axis_2" : "axis_1",
+                 fmt::format("must be at right angles to axis_1 (K1's) and axis_2 (K2's): their cosine is {:.3g}",
+                             dot(properties.axis_1, properties.axis_2)));
+}
+
 }  // namespace
 
-PreformProperties read_preform(const TableReader& preform) {
+PreformProperties read_preform(const TableReader& preform, int dimension) {
   preform.reject_unknown_keys(schema_keys("preform"));
   PreformProperties properties;
   properties.porosity = preform.number("porosity", Interval::open_closed(0.0, 1.0));
   read_permeability(preform, properties, nullptr);
+  properties.permeability_3 = properties.permeability_2;
+  if (dimension == 3) {
+    read_principal_frame(preform, properties);
+  } else {
+    for (const char* key : {"permeability_3", "axis_1", "axis_2"})
+      if (preform.find(key) != nullptr) preform.fail(key, "is a 3D part's (simulation.dimension = 3); a 2D preform's K1 lies along angle");
+  }
   properties.forchheimer = preform.number_or("forchheimer", 0.0, Interval::non_negative());
   return properties;
 }

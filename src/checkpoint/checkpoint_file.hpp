@@ -18,8 +18,8 @@ namespace lcmsph {
 
 // 2: every class's state through one serialise function (common/state_stream.hpp), the loop's milestones
 // as plain pairs, trapped air and dry spots without per-entry arrays. 3: the vents' records (vents that
-// close) and the weakly compressible solver's vent buffer.
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+// close) and the weakly compressible solver's vent buffer. 4: the particles' z and vz (3D parts).
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 
 // Writes a state into the archive it is given; called twice by a streamed write, it must write the
 // same bytes both times.

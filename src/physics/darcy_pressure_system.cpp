@@ -234,8 +234,8 @@ int build_row(const RowSources& from, std::size_t u, int* col, double* val, doub
   double rhs = u < roles.source.size() ? roles.source[u] : 0.0;
   for_each_pair_of(from, u, [&](std::uint32_t i, std::uint32_t j, int uj, double gij) {
     if (within2 > 0.0 && uj >= 0) {
-      const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
-      if (dx * dx + dy * dy > within2) return;
+      const double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j], dz = P.z[i] - P.z[j];  // dz: 0 in 2D
+      if (dx * dx + dy * dy + dz * dz > within2) return;
     }
     paired = true;
     val[0] += gij;

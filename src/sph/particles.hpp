@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/state_stream.hpp"
+#include "common/vec3.hpp"
 
 namespace lcmsph {
 
@@ -23,8 +24,8 @@ inline constexpr std::int32_t kWallTag = -1;  // the tag of every wall particle
 
 struct Particles {
   // state
-  std::vector<double> x, y;    // position, m
-  std::vector<double> vx, vy;  // interstitial velocity, m/s
+  std::vector<double> x, y, z;    // position, m (z: 0 in 2D)
+  std::vector<double> vx, vy, vz;  // interstitial velocity, m/s
   std::vector<double> rho;     // density, kg/m^3
   std::vector<double> p;       // solver pressure, Pa: relative to ModelParameters::pressure_datum (eq. 13)
   std::vector<double> m;       // mass per unit depth, kg/m
@@ -37,10 +38,15 @@ struct Particles {
 
   void push_back(double px, double py, double pvx, double pvy, double prho, double pm,
                  ParticleKind k, std::int32_t t) {
-    x.push_back(px);
-    y.push_back(py);
-    vx.push_back(pvx);
-    vy.push_back(pvy);
+    push_back(Vec3{px, py, 0.0}, Vec3{pvx, pvy, 0.0}, prho, pm, k, t);
+  }
+  void push_back(Vec3 position, Vec3 velocity, double prho, double pm, ParticleKind k, std::int32_t t) {
+    x.push_back(position.x);
+    y.push_back(position.y);
+    z.push_back(position.z);
+    vx.push_back(velocity.x);
+    vy.push_back(velocity.y);
+    vz.push_back(velocity.z);
     rho.push_back(prho);
     p.push_back(0.0);
     m.push_back(pm);
@@ -54,7 +60,7 @@ struct Particles {
       auto old = v;
       for (std::size_t i = 0; i < order.size(); ++i) v[i] = old[order[i]];
     };
-    for (auto* v : {&x, &y, &vx, &vy, &rho, &p, &m}) apply(*v);
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &p, &m}) apply(*v);
     apply(kind);
     apply(tag);
   }
@@ -62,12 +68,12 @@ struct Particles {
   // Every array, in storage order (the order is part of the state: sums over neighbours run in it).
   void serialise(StateArchive& a) {
     a.section("particles");
-    for (auto* v : {&x, &y, &vx, &vy, &rho, &p, &m}) a.values(*v);
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &p, &m}) a.values(*v);
     a.values(kind);
     a.values(tag);
     const std::size_t n = x.size();
     bool same_length = kind.size() == n && tag.size() == n;
-    for (const auto* v : {&y, &vx, &vy, &rho, &p, &m}) same_length = same_length && v->size() == n;
+    for (const auto* v : {&y, &z, &vx, &vy, &vz, &rho, &p, &m}) same_length = same_length && v->size() == n;
     a.require(same_length, "particle arrays of different lengths");
   }
 
@@ -79,13 +85,13 @@ struct Particles {
     for (std::size_t i = 0; i < n; ++i) {
       if (remove(i)) continue;
       if (out != i) {
-        x[out] = x[i]; y[out] = y[i]; vx[out] = vx[i]; vy[out] = vy[i];
+        x[out] = x[i]; y[out] = y[i]; z[out] = z[i]; vx[out] = vx[i]; vy[out] = vy[i]; vz[out] = vz[i];
         rho[out] = rho[i]; p[out] = p[i]; m[out] = m[i]; kind[out] = kind[i]; tag[out] = tag[i];
       }
       ++out;
     }
     const std::size_t removed = n - out;
-    for (auto* v : {&x, &y, &vx, &vy, &rho, &p, &m}) v->resize(out);
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &p, &m}) v->resize(out);
     kind.resize(out);
     tag.resize(out);
     return removed;
