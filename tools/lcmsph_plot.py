@@ -6,7 +6,8 @@
     lcmsph_plot.py cost RUN_DIR... --out FIG_DIR [--labels "SERIES POINT,..."]
 
 `plot` writes snapshots.png, wetted_fraction.png, gate_pressure.png, fill_time_map.png and, for
-a run with sensors (sensors.csv), sensors.png (default FIG_DIR: OUT_DIR/figures). `compare`
+a run with sensors (sensors.csv), sensors.png (default FIG_DIR: OUT_DIR/figures); for a run on a 3D
+part, surface_resin.png, fill_time_surface.png, wetted_fraction.png and gate_pressure.png. `compare`
 writes gate_pressure_compare.png, wetted_fraction_compare.png, front_shapes_compare.png and
 compare.json, and prints the front numbers. `cost` writes cost_per_particle_step.png (wall time
 per particle-step against the mean particles per step; labels "case1 1 mm" put the runs of one
@@ -82,10 +83,15 @@ def report(written, notes) -> None:
 
 def main(argv=None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    from lcmsph_figures.part_figures import is_part_run, plot_part_run
     from lcmsph_figures.run_data import RunDataError, load_run
 
     try:
-        if args.command == "plot":
+        if args.command == "plot" and is_part_run(args.run_dir):
+            run_dir = Path(args.run_dir)
+            written, notes = plot_part_run(run_dir, Path(args.out) if args.out else run_dir / "figures", args.title)
+            report(written, notes)
+        elif args.command == "plot":
             from lcmsph_figures.figures import plot_run
             run = load_run(args.run_dir)
             fig_dir = Path(args.out) if args.out else run.path / "figures"

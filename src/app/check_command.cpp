@@ -76,7 +76,7 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
                   const std::string& seeding_dir) {
   const std::optional<Case> c = load_validated_case(case_file, overrides);
   if (!c) return 2;
-  if (c->simulation.dimension == 3) return check_part_command(*c, case_file, overrides, seeding_dir);
+  if (c->simulation.dimension == 3) return check_part_command(*c, case_file, overrides, seeding_dir, force);
   if (!seeding_dir.empty()) {
     fmt::print(stderr, "error: --write-seeding {}: only for a 3D part (simulation.dimension = 3); a 2D run's "
                        "particles are in its snapshots\n", seeding_dir);

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "app/commands.hpp"
+#include "app/load_validated_case.hpp"
 #include "case/case_key_source.hpp"
 #include "geometry/part_boundary.hpp"
 #include "geometry/part_seeding.hpp"
@@ -56,14 +57,19 @@ void print_openings(const Case& c, const PartOpenings& openings, const std::vect
 }  // namespace
 
 int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides,
-                       const std::string& seeding_dir) {
+                       const std::string& seeding_dir, bool force) {
   const auto start = std::chrono::steady_clock::now();
   SeededPart part;
   std::optional<PartOpenings> openings;
   std::vector<BoundaryNode> boundary;
   const int layers = wall_layers(c.sph);
+  PartCost cost;
   try {
-    part = seed_part(c.mold, c.sph.spacing);
+    SurfaceMesh surface = read_part_surface(c.mold, c.sph.spacing);
+    bool refused = false;
+    cost = costly_part_check(c, surface, gate_areas(c, surface), case_file, overrides, "", force, refused);
+    if (refused) return 2;  // before seeding it
+    part = seed_part(c.mold, std::move(surface), c.sph.spacing);
     openings.emplace(part.surface, c.gates, c.vents, c.mold.unit, c.sph.spacing);
     boundary = seed_part_boundary(part, *openings, layers);
   } catch (const PartError& e) {
@@ -73,7 +79,8 @@ int check_part_command(const Case& c, const std::string& case_file, const std::v
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const LengthUnit& unit = c.mold.unit;
   const Vec3 lower = (1.0 / unit.metres) * part.surface.lower(), upper = (1.0 / unit.metres) * part.surface.upper();
-  fmt::print("case {}: valid (a 3D part: read, checked and seeded; running it is not available yet)\n", case_file);
+  fmt::print("case {}: valid (a 3D part: read, checked and seeded)\n", case_file);
+  fmt::print("  solver             darcy_cv on the part's lattice (Darcy on fixed particles, one pressure solve per step)\n");
   fmt::print("  part               {} ({}, unit {}): {} triangles on its surface, closed\n", c.mold.file,
              part.surface.kind == "cad" ? "a CAD solid" : "a surface mesh", unit.name, part.surface.triangles.size());
   fmt::print("  bounding box       ({:.6g}, {:.6g}, {:.6g}) to ({:.6g}, {:.6g}, {:.6g}) {}\n", lower.x, lower.y, lower.z,
@@ -89,6 +96,11 @@ int check_part_command(const Case& c, const std::string& case_file, const std::v
   print_openings(c, *openings, boundary);
   for (const auto& [name, faces] : part.surface.named_surfaces)
     fmt::print("  named surface      '{}' ({} face(s))\n", name, faces.size());
+  const RunCost& run = cost.run;
+  fmt::print("  fill time          about {:.4g} s (an estimate: the pore volume over the velocity gates' rates, or the "
+             "1D fill over the flow length {:.4g} m of a pressure gate)\n", cost.fill_time, cost.flow_length);
+  fmt::print("  cost               about {:.3g} steps, {:.3g} particle-steps: {} of memory, about {} on 2 cores\n",
+             run.steps, run.particle_steps, human_bytes(run.memory_bytes), human_duration(run.wall_seconds));
   fmt::print("  read and seeded in {:.2f} s\n", seconds);
   if (seeding_dir.empty()) return 0;
   try {

@@ -36,6 +36,6 @@ int check_command(const std::string& case_file, const std::vector<std::string>& 
                   const std::string& seeding_dir = "");
 // check_command's part for a 3D case (check_part.cpp).
 int check_part_command(const Case& c, const std::string& case_file, const std::vector<std::string>& overrides,
-                       const std::string& seeding_dir);
+                       const std::string& seeding_dir, bool force);
 
 }  // namespace lcmsph::app

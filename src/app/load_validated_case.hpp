@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "case/case.hpp"
+#include "solvers/part_run_cost.hpp"
 #include "solvers/run_cost.hpp"
 
 namespace lcmsph::app {
@@ -18,4 +19,12 @@ std::optional<Case> load_validated_case(const std::string& path, const std::vect
 // `overrides` as the case was loaded, for the keys' lines.
 RunCost costly_case_check(const Case& c, const std::string& path, const std::vector<std::string>& overrides,
                           const std::string& out_dir, bool force, bool& refused);
+
+// The same for a 3D part, from its surface (read_part_surface) and its gates' areas before it is seeded.
+// Each gate's area on a 3D part's surface, m^2 (PartOpenings; throws PartError as it does).
+std::vector<double> gate_areas(const Case& c, const SurfaceMesh& surface);
+PartCost costly_part_check(const Case& c, const SurfaceMesh& surface, const std::vector<double>& gate_areas,
+                           const std::string& path,
+                           const std::vector<std::string>& overrides, const std::string& out_dir, bool force,
+                           bool& refused);
 }  // namespace lcmsph::app

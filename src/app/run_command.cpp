@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <memory>
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
@@ -12,6 +13,7 @@
 #include "checkpoint/checkpoint_file.hpp"
 #include "common/state_stream.hpp"
 #include "common/output_error.hpp"
+#include "solvers/run_part.hpp"
 #include "solvers/run_simulation.hpp"
 
 namespace lcmsph::app {
@@ -68,6 +70,38 @@ std::optional<Resume> find_resume(const std::filesystem::path& dir) {
   return Resume{std::move(*c), std::move(*found)};
 }
 
+// A 3D part's solver, its file read, checked and seeded; null (after a one-line message naming the key)
+// when the part or the case cannot run.
+std::unique_ptr<DarcyPartSolver> make_part_solver(const Case& c, const RunArguments& args) {
+  auto fail = [&](const std::string& key, const std::string& message) {
+    fmt::print(stderr, "error: {}\n",
+               case_key_error(read_case_file(args.case_file), args.case_file, args.overrides, key, message).what());
+    return nullptr;
+  };
+  if (c.simulation.solver != SolverKind::darcy_cv)
+    return fail("simulation.solver", fmt::format("\"{}\" does not run a 3D part yet: \"darcy_cv\" does",
+                                                 solver_name(c.simulation.solver)));
+  if (c.simulation.gravity.x != 0.0 || c.simulation.gravity.y != 0.0)
+    return fail("simulation.gravity", "gravity in a 3D part is not available yet");
+  for (const VentSpec& v : c.vents)
+    if (v.closes())
+      return fail(fmt::format("vent.{}.{}", v.name, v.close_at ? "close_at" : "close_when"),
+                  "closing a 3D part's vent is not available yet: its vents stay open");
+  if (c.air.models_trapped_air())
+    fmt::print(stderr, "warning: {}: a 3D part's trapped air is not modelled yet: its dry spots fill as if vented "
+                       "(as air.trapped = \"escapes\")\n", args.case_file);
+  try {
+    SurfaceMesh surface = read_part_surface(c.mold, c.sph.spacing);
+    bool refused = false;
+    costly_part_check(c, surface, gate_areas(c, surface), args.case_file, args.overrides, "", args.force,
+                      refused);  // before seeding it
+    if (refused) return nullptr;
+    return std::make_unique<DarcyPartSolver>(c, seed_part(c.mold, std::move(surface), c.sph.spacing));
+  } catch (const PartError& e) {
+    return fail(e.key, e.what());
+  }
+}
+
 }  // namespace
 
 int run_command(const RunArguments& args) {
@@ -79,6 +113,7 @@ int run_command(const RunArguments& args) {
   if (args.threads > 0) omp_set_num_threads(args.threads);
 
   std::optional<Case> c;
+  std::unique_ptr<DarcyPartSolver> part;  // a 3D part's solver, its part read and seeded
   std::optional<Resume> resume;
   std::optional<DirectoryLock> lock;
   std::filesystem::path out;
@@ -105,16 +140,13 @@ int run_command(const RunArguments& args) {
       c = load_validated_case(args.case_file, args.overrides);
       if (!c) return 2;
       if (c->simulation.dimension == 3) {
-        fmt::print(stderr, "error: {}\n",
-                   case_key_error(read_case_file(args.case_file), args.case_file, args.overrides, "simulation.dimension",
-                                  "running a 3D part is not available yet: `lcmsph check` reads, checks and seeds it")
-                       .what());
-        return 2;
+        part = make_part_solver(*c, args);
+        if (!part) return 2;
       }
       out = args.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(args.case_file).stem()
                                  : std::filesystem::path(args.out_dir);
       bool refused = false;
-      costly_case_check(*c, args.case_file, args.overrides, out.string(), args.force, refused);
+      if (!part) costly_case_check(*c, args.case_file, args.overrides, out.string(), args.force, refused);
       if (refused) return 2;
       if (std::filesystem::exists(out) && !std::filesystem::is_directory(out))
         return refuse(fmt::format("--out {}: exists and is not a directory", out.string()));
@@ -125,7 +157,7 @@ int run_command(const RunArguments& args) {
     install_signal_handlers();
     options.out_dir = out;
     options.interrupt = &received_signal;
-    const RunOutcome outcome = run_simulation(run_case, options);
+    const RunOutcome outcome = part ? run_part_simulation(run_case, *part, options) : run_simulation(run_case, options);
     fmt::print("results: {}\n", std::filesystem::absolute(out).string());
     const bool interrupted = outcome.summary.status == RunStatus::interrupted;
     if (args.plot && !interrupted) {

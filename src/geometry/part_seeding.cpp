@@ -21,19 +21,45 @@ PartError implausible_size(Vec3 extent, const MoldGeometry& mold) {
 
 }  // namespace
 
-SeededPart seed_part(const MoldGeometry& mold, double spacing) {
-  SeededPart part;
+SurfaceMesh read_part_surface(const MoldGeometry& mold, double spacing) {
+  SurfaceMesh surface;
   try {
-    part.surface = read_cad_surface(mold.file_path, mold.unit, kSurfaceMeshSpacings * spacing);
+    surface = read_cad_surface(mold.file_path, mold.unit, kSurfaceMeshSpacings * spacing);
   } catch (const CadExtentError& e) {
     throw implausible_size(e.extent, mold);
   } catch (const CadError& e) {
     throw PartError("mold.file", fmt::format("{}: {}", mold.file, e.what()));
   }
   try {
-    weld_vertices(part.surface);
-    check_closed(part.surface, mold.unit);
-    orient_outward(part.surface, mold.unit);
+    weld_vertices(surface);
+    check_closed(surface, mold.unit);
+    orient_outward(surface, mold.unit);
+  } catch (const CadError& e) {
+    throw PartError("mold.file", fmt::format("{}: {}", mold.file, e.what()));
+  }
+  return surface;
+}
+
+double surface_volume(const SurfaceMesh& surface) {
+  double six = 0.0;
+  for (const auto& t : surface.triangles)
+    six += dot(surface.vertices[t[0]], cross(surface.vertices[t[1]], surface.vertices[t[2]]));
+  return std::abs(six) / 6.0;
+}
+
+double surface_area(const SurfaceMesh& surface) {
+  double twice = 0.0;
+  for (const auto& t : surface.triangles)
+    twice += norm(cross(surface.vertices[t[1]] - surface.vertices[t[0]], surface.vertices[t[2]] - surface.vertices[t[0]]));
+  return 0.5 * twice;
+}
+
+SeededPart seed_part(const MoldGeometry& mold, double spacing) { return seed_part(mold, read_part_surface(mold, spacing), spacing); }
+
+SeededPart seed_part(const MoldGeometry& mold, SurfaceMesh surface, double spacing) {
+  SeededPart part;
+  part.surface = std::move(surface);
+  try {
     part.lattice = make_solid_lattice(part.surface, spacing);
     part.nodes = solid_nodes(part.surface, part.lattice, mold.unit);
   } catch (const CadError& e) {

@@ -37,5 +37,12 @@ inline constexpr double kSurfaceMeshSpacings = 4.0;
 // Reads mold.file (through lcmsph-cad), checks it and seeds the lattice of `spacing` inside it. Throws
 // PartError.
 SeededPart seed_part(const MoldGeometry& mold, double spacing);
+// The same in two steps, so that what seeding would cost can be judged from the surface first: the
+// part's surface read, welded, checked closed and oriented outward; then seeded.
+SurfaceMesh read_part_surface(const MoldGeometry& mold, double spacing);
+SeededPart seed_part(const MoldGeometry& mold, SurfaceMesh surface, double spacing);
+// The volume a closed, oriented surface encloses, m^3, and its area, m^2.
+double surface_volume(const SurfaceMesh& surface);
+double surface_area(const SurfaceMesh& surface);
 
 }  // namespace lcmsph

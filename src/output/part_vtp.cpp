@@ -81,6 +81,20 @@ void write_surface(const std::filesystem::path& file, const SeededPart& part, co
 
 }  // namespace
 
+void write_part_fill_times(const std::filesystem::path& file, const std::vector<Vec3>& nodes,
+                           const std::vector<double>& fill_times) {
+  const std::size_t n = nodes.size();
+  AtomicFileWriter out(file);
+  write_header(out, n, n, 0);
+  out.write("      <PointData Scalars=\"fill_time_s\">\n");
+  write_vtk_data_array<double>(out, "fill_time_s", 1, n, [&](std::size_t i) { return fill_times[i]; });
+  out.write("      </PointData>\n");
+  write_points(out, n, [&](std::size_t i) { return nodes[i]; });
+  write_cells(out, "Verts", n, 1, [](std::size_t k) { return k; });
+  write_footer(out);
+  out.commit();
+}
+
 void write_part_seeding(const std::filesystem::path& dir, const SeededPart& part, const PartOpenings& openings,
                         const std::vector<BoundaryNode>& boundary) {
   std::error_code error;

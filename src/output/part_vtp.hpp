@@ -21,4 +21,9 @@ namespace lcmsph {
 void write_part_seeding(const std::filesystem::path& dir, const SeededPart& part, const PartOpenings& openings,
                         const std::vector<BoundaryNode>& boundary);
 
+// A run's fill-time map for ParaView: the cavity nodes as vertices with the point array fill_time_s
+// (NaN for a node the resin never reached). Written atomically; throws OutputError.
+void write_part_fill_times(const std::filesystem::path& file, const std::vector<Vec3>& nodes,
+                           const std::vector<double>& fill_times);
+
 }  // namespace lcmsph

@@ -20,25 +20,26 @@ namespace {
 
 void check_consistent(const Particles& particles) {
   const std::size_t n = particles.size();
-  const bool same = particles.y.size() == n && particles.vx.size() == n && particles.vy.size() == n &&
+  const bool same = particles.y.size() == n && particles.z.size() == n && particles.vx.size() == n &&
+                    particles.vy.size() == n && particles.vz.size() == n &&
                     particles.rho.size() == n && particles.p.size() == n && particles.m.size() == n &&
                     particles.kind.size() == n && particles.tag.size() == n;
   if (!same) throw std::invalid_argument("write_vtp: particle arrays have different lengths");
 }
 
-// VTK points and vectors are 3D: two planar components interleaved into (a, b, 0) triples.
+// VTK points and vectors are 3D: the three components interleaved into (a, b, c) triples (c is 0 in 2D).
 void write_xyz_array(AtomicFileWriter& out, std::string_view name, const std::vector<double>& a,
-                     const std::vector<double>& b) {
+                     const std::vector<double>& b, const std::vector<double>& c) {
   write_vtk_data_array<double>(out, name, 3, 3 * a.size(), [&](std::size_t k) {
     const std::size_t i = k / 3;
-    return k % 3 == 0 ? a[i] : k % 3 == 1 ? b[i] : 0.0;
+    return k % 3 == 0 ? a[i] : k % 3 == 1 ? b[i] : c[i];
   });
 }
 
 void write_point_data(AtomicFileWriter& out, const Particles& P, double pressure_datum) {
   const std::size_t n = P.size();
   out.write("      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n");
-  write_xyz_array(out, "velocity", P.vx, P.vy);
+  write_xyz_array(out, "velocity", P.vx, P.vy, P.vz);
   write_vtk_data_array<double>(out, "pressure", 1, n, [&](std::size_t i) { return P.p[i] + pressure_datum; });
   write_vtk_data_array<double>(out, "density", 1, n, [&](std::size_t i) { return P.rho[i]; });
   write_vtk_data_array<double>(out, "mass", 1, n, [&](std::size_t i) { return P.m[i]; });
@@ -51,7 +52,7 @@ void write_point_data(AtomicFileWriter& out, const Particles& P, double pressure
 void write_points_and_verts(AtomicFileWriter& out, const Particles& P) {
   const std::size_t n = P.size();
   out.write("      <Points>\n");
-  write_xyz_array(out, "Points", P.x, P.y);
+  write_xyz_array(out, "Points", P.x, P.y, P.z);
   out.write("      </Points>\n      <Verts>\n");
   write_vtk_data_array<std::int64_t>(out, "connectivity", 1, n, [](std::size_t i) { return static_cast<std::int64_t>(i); });
   write_vtk_data_array<std::int64_t>(out, "offsets", 1, n, [](std::size_t i) { return static_cast<std::int64_t>(i) + 1; });

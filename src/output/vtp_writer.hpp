@@ -10,8 +10,8 @@
 
 namespace lcmsph {
 
-// Writes every particle (resin, wall and inlet alike) as a vertex cell at (x, y, 0) with the point
-// arrays velocity (3 components, z = 0), pressure, density, mass (Float64), kind (UInt8: 0 resin,
+// Writes every particle (resin, wall and inlet alike) as a vertex cell at (x, y, z) with the point
+// arrays velocity (3 components; z 0 in 2D), pressure, density, mass (Float64), kind (UInt8: 0 resin,
 // 1 wall, 2 inlet) and tag (Int32), and the simulated time as FieldData "TimeValue".
 // Arrays are inline base64 "binary" (UInt64 headers, little endian); the file is written atomically.
 // `pressure_datum` is added to the particles' (solver) pressures, so that the file holds the pressure

@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <map>
 #include <unordered_map>
 
 #include <fmt/format.h>
 
+#include "geometry/triangle_queries.hpp"
 #include "physics/capillary_csf.hpp"
 #include "solvers/darcy_solution.hpp"
 #include "solvers/derived_parameters.hpp"
@@ -43,6 +45,7 @@ DarcyPartSolver::DarcyPartSolver(const Case& c, SeededPart part)
       max_time_step_(c.darcy.max_time_step),
       kernel_(c.sph.kernel, c.sph.smoothing_ratio * c.sph.spacing, 3) {
   const double viscosity = c.resin.viscosity;
+  rest_density_ = c.resin.density;
   conductivity_.mobility = {c.preform.permeability / viscosity};
   conductivity_.directional = {std::nullopt};
   mobility_tensor_ = conductivity_.mobility[0] * Tensor3::Identity();
@@ -65,6 +68,7 @@ DarcyPartSolver::DarcyPartSolver(const Case& c, SeededPart part)
   gate_pressure_.assign(c.gates.size(), 0.0);
   gate_flux_.assign(c.gates.size(), 0.0);
   set_gates(initial_gate_states(c.gates));
+  build_gate_columns();
   build_operator();
   linear_ = make_linear_solver(c.darcy.linear_solver, c.darcy.tolerance, particles_.size());
 }
@@ -101,8 +105,9 @@ void DarcyPartSolver::seed(const std::vector<BoundaryNode>& boundary) {
     return std::tie(p[2], p[1], p[0]) < std::tie(q[2], q[1], q[0]);
   });
   for (std::uint32_t i : order) {
-    const double mass = kind[i] == ParticleKind::air && tag[i] == kCavityTag ? 0.0 : 1.0;  // set by show_fill
-    particles_.push_back(part_.lattice.node(nodes[i]), Vec3{}, 1.0, mass, kind[i], tag[i]);
+    // A cavity node's mass is its resin's, rho0 f dx^3 (step()); the others' that of a full node.
+    const double mass = tag[i] == kCavityTag ? 0.0 : rest_density_ * dx_ * dx_ * dx_;
+    particles_.push_back(part_.lattice.node(nodes[i]), Vec3{}, rest_density_, mass, kind[i], tag[i]);
     nodes_.push_back(nodes[i]);
     depth_.push_back(depth[i]);
     inward_.push_back(inward[i]);
@@ -125,6 +130,7 @@ void DarcyPartSolver::build_operator() {
   }
   lists_ = lattice_neighbours(nodes_, options);
   conductance_ = part_pair_conductances(nodes_, lists_, kernel_, dx_, conductivity_);
+  cut_pairs_outside_gates();
   drop_pairs_without_conductance(lists_, conductance_);
   filled_.assign(n, 0);
   inflow_.assign(n, 0.0);
@@ -132,9 +138,55 @@ void DarcyPartSolver::build_operator() {
   find_vent_mirrors();
 }
 
-// Each ambient node's mirror image across its vent's surface, on the lattice (see assign_roles).
+// A gate's buffer feeds the part through its opening only: a pair from a buffer node to a cavity node
+// or a wall (tied to its image inside) that crosses the part's surface beside the opening is cut (both
+// ways), as the 2D gates cut theirs
+// (boundary/darcy_gates). The crossing is where the pair meets the buffer node's tangent plane of the
+// surface; the opening there is the one PartOpenings::at gives its nearest surface point. Left, a
+// gate of case 1 extruded fed the nodes beyond its ends, a wider gate: its pressure 5 % low.
+void DarcyPartSolver::cut_pairs_outside_gates() {
+  const Particles& P = particles_;
+  const SurfaceMesh& mesh = part_.surface;
+  const TriangleBins bins(mesh, 2.0 * kernel_.support());
+  auto outside = [&](std::size_t b, std::size_t j) {
+    const auto gate = static_cast<std::size_t>(P.tag[b]);
+    if (openings_.all()[gate].place.is_port()) return false;
+    const Vec3 xb{P.x[b], P.y[b], P.z[b]}, xj{P.x[j], P.y[j], P.z[j]};
+    const double along = dot(xj - xb, inward_[b]);
+    if (!(along > 0.0)) return true;
+    const Vec3 q = xb + (depth_[b] / along) * (xj - xb);
+    const NearestSurfacePoint foot = nearest_surface_point(mesh, bins, q, 2.0 * kernel_.support());
+    return foot.triangle < 0 ||
+           openings_.at(foot.point, static_cast<std::uint32_t>(foot.triangle)) != static_cast<int>(gate);
+  };
+  for (std::size_t b = 0; b < P.size(); ++b) {
+    if (P.kind[b] != ParticleKind::inlet) continue;
+    for (std::uint32_t k = lists_.offsets[b]; k < lists_.offsets[b + 1]; ++k) {
+      const std::uint32_t j = lists_.indices[k];
+      const bool target = cavity(j) || P.kind[j] == ParticleKind::wall;  // a wall stands for its image
+      if (!target || conductance_[k] == 0.0f || !outside(b, j)) continue;
+      conductance_[k] = 0.0f;
+      for (std::uint32_t r = lists_.offsets[j]; r < lists_.offsets[j + 1]; ++r)
+        if (lists_.indices[r] == b) conductance_[r] = 0.0f;
+    }
+  }
+}
+
+// Each ambient node's and wall's mirror image across the surface, on the lattice (see assign_roles): a
+// wall's only across a face, its foot inside a triangle (where it lies beside an edge or a corner, the
+// node across is no reflection of it: tied to it, the walls round a duct's gate end carried the gate's
+// resin past the cut pairs, its pressure 22 % low).
 void DarcyPartSolver::find_vent_mirrors() {
   const Particles& P = particles_;
+  const SurfaceMesh& mesh = part_.surface;
+  const TriangleBins bins(mesh, 2.0 * kernel_.support());
+  auto across_a_face = [&](Vec3 foot, Vec3 inward) {
+    const NearestSurfacePoint q = nearest_surface_point(mesh, bins, foot, 0.01 * dx_);
+    if (q.triangle < 0) return false;
+    const auto& t = mesh.triangles[static_cast<std::size_t>(q.triangle)];
+    const Vec3 n = cross(mesh.vertices[t[1]] - mesh.vertices[t[0]], mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    return std::abs(dot(n, inward)) >= 0.999 * norm(n);
+  };
   std::unordered_map<std::int64_t, std::uint32_t> cavity_node;
   auto key = [](const LatticeIndex& n) {
     return (static_cast<std::int64_t>(n[2]) * (1 << 21) + n[1]) * (1 << 21) + n[0];
@@ -155,7 +207,7 @@ void DarcyPartSolver::find_vent_mirrors() {
     if (found == cavity_node.end()) continue;
     const std::uint32_t r = found->second;
     if (wall) {
-      wall_mirror_[i] = static_cast<std::int32_t>(r);
+      if (across_a_face(foot, inward_[i])) wall_mirror_[i] = static_cast<std::int32_t>(r);
       continue;
     }
     const double mirror_depth = dot(Vec3{P.x[r], P.y[r], P.z[r]} - foot, inward_[i]);
@@ -197,7 +249,7 @@ void DarcyPartSolver::step() {
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (cavity(i)) {
       particles_.kind[i] = fill_[i] > 0.0 ? ParticleKind::resin : ParticleKind::air;
-      particles_.m[i] = fill_[i] * dx_ * dx_ * dx_;
+      particles_.m[i] = rest_density_ * fill_[i] * dx_ * dx_ * dx_;
     }
 }
 
@@ -290,25 +342,32 @@ void DarcyPartSolver::assign_roles() {
   dry_wall_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (wall_mirror_[i] >= 0) dry_wall_[i] = !filled_[static_cast<std::size_t>(wall_mirror_[i])];
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool wall = P.kind[i] == ParticleKind::wall && (wall_mirror_[i] >= 0 ? !dry_wall_[i] : touches_wet(i));
-    if (filled_[i] || wall) roles_.unknown[i] = static_cast<int>(u++);
-  }
+  // A wall whose image holds resin is tied to it (its pressure the image's: no flux across the surface);
+  // one with no image on the lattice (beside an edge or a corner) is an unknown of its own where it
+  // touches the resin, as in 2D. Each its own unknown, the walls made the pressure system of a thin
+  // shell, two walls to a cavity node, take 28 AMG iterations instead of 8.
+  for (std::size_t i = 0; i < n; ++i)
+    if (filled_[i] || (P.kind[i] == ParticleKind::wall && wall_mirror_[i] < 0 && touches_wet(i)))
+      roles_.unknown[i] = static_cast<int>(u++);
+  for (std::size_t i = 0; i < n; ++i)
+    if (wall_mirror_[i] >= 0 && !dry_wall_[i]) roles_.unknown[i] = roles_.unknown[static_cast<std::size_t>(wall_mirror_[i])];
   roles_.source.assign(u, 0.0);
-  gate_unknown_.assign(gate_specs_.size(), kKnown);
-  for (std::size_t g = 0; g < gate_specs_.size(); ++g) {
-    if (gate_specs_[g].drive != GateDrive::velocity) continue;
-    gate_unknown_[g] = static_cast<int>(u++);
-    // A closed gate is tied with no flux: it takes none and gives none.
-    gate_flux_[g] = gate_state_[g].open ? eps_ * gate_state_[g].value * openings_.all()[g].area : 0.0;
-    roles_.source.push_back(gate_flux_[g]);
+  // A closed gate's columns are tied with no flux: they take none and give none.
+  for (std::size_t g = 0; g < gate_specs_.size(); ++g)
+    if (gate_specs_[g].drive == GateDrive::velocity)
+      gate_flux_[g] = gate_state_[g].open ? eps_ * gate_state_[g].value * openings_.all()[g].area : 0.0;
+  column_unknown_.resize(column_gate_.size());
+  for (std::size_t k = 0; k < column_gate_.size(); ++k) {
+    column_unknown_[k] = static_cast<int>(u++);
+    roles_.source.push_back(gate_flux_[column_gate_[k]] / static_cast<double>(gate_columns_[column_gate_[k]]));
   }
   roles_.unknowns = u;
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == ParticleKind::inlet) {
       const auto g = static_cast<std::size_t>(P.tag[i]);
-      roles_.unknown[i] = gate_unknown_[g];
-      roles_.offset[i] = (gate_unknown_[g] == kKnown ? gate_state_[g].value : 0.0) + continuation(g, i);
+      const std::int32_t column = column_of_[i];
+      roles_.unknown[i] = column >= 0 ? column_unknown_[static_cast<std::size_t>(column)] : kKnown;
+      roles_.offset[i] = (column >= 0 ? 0.0 : gate_state_[g].value) + continuation(g, i);
     }
   }
   continue_front_pressures();
@@ -330,17 +389,16 @@ void DarcyPartSolver::solve_pressure() {
   unknown_id_.assign(roles_.unknowns, -1);
   for (std::size_t i = 0; i < n; ++i) {
     const int u = roles_.unknown[i];
-    if (u < 0 || P.kind[i] == ParticleKind::inlet) continue;
+    if (u < 0 || P.kind[i] == ParticleKind::inlet || unknown_id_[static_cast<std::size_t>(u)] >= 0) continue;
     solution_[u] = P.p[i];
-    unknown_id_[static_cast<std::size_t>(u)] = static_cast<int>(i);
+    unknown_id_[static_cast<std::size_t>(u)] = static_cast<int>(i);  // its first particle's: a tied wall's
   }
-  for (std::size_t g = 0; g < gate_unknown_.size(); ++g) {
-    const int u = gate_unknown_[g];
-    if (u < 0) continue;
-    solution_[u] = gate_pressure_[g];
-    unknown_id_[static_cast<std::size_t>(u)] = static_cast<int>(n + g);
+  for (std::size_t k = 0; k < column_unknown_.size(); ++k) {
+    const int u = column_unknown_[k];
+    solution_[u] = column_pressure_[k];
+    unknown_id_[static_cast<std::size_t>(u)] = static_cast<int>(n + k);
   }
-  last_solve_ = linear_->solve_continued(system_, rhs_, solution_, unknown_id_, static_cast<int>(n + gate_unknown_.size()));
+  last_solve_ = linear_->solve_continued(system_, rhs_, solution_, unknown_id_, static_cast<int>(n + column_unknown_.size()));
   ++solves_;
   iterations_ += last_solve_.iterations;
   if (!last_solve_.converged) failure_ = unconverged_solve_message(last_solve_, time_);
@@ -350,14 +408,79 @@ void DarcyPartSolver::solve_pressure() {
   }
   const std::vector<double> flux = flux_from_kind(P, lists_, conductance_, Vec2{0.0, 0.0}, ParticleKind::inlet,
                                                   gate_specs_.size());
+  // A gate's pressure: its columns' mean (each of the same share of its area), or the imposed one.
+  std::vector<double> sum(gate_specs_.size(), 0.0);
+  for (std::size_t k = 0; k < column_unknown_.size(); ++k) {
+    column_pressure_[k] = solution_[column_unknown_[k]];
+    sum[column_gate_[k]] += column_pressure_[k];
+  }
   for (std::size_t g = 0; g < gate_specs_.size(); ++g) {
-    if (gate_unknown_[g] >= 0) {
-      gate_pressure_[g] = solution_[gate_unknown_[g]];
+    if (gate_columns_[g] > 0) {
+      gate_pressure_[g] = sum[g] / static_cast<double>(gate_columns_[g]);
     } else {
       gate_pressure_[g] = gate_state_[g].value;
       gate_flux_[g] = flux[g];
     }
   }
+}
+
+// A velocity gate's buffer in columns, each one unknown pressure fed its share of the gate's flux, as
+// the 2D gates' (boundary/darcy_gates): the paper's gate drives the resin at a uniform velocity U over
+// its surface (one pressure over the whole gate put the flux at its ends: case 1 extruded, a gate
+// pressure 3 % below the 2D one). A column is the buffer nodes whose feet on the surface lie in one
+// lattice cell. A port is one column: its resin is a reservoir at one pressure, the pump setting the
+// rate.
+void DarcyPartSolver::build_gate_columns() {
+  const Particles& P = particles_;
+  std::map<std::array<int, 4>, std::int32_t> column_at;
+  column_of_.assign(P.size(), -1);
+  gate_columns_.assign(gate_specs_.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != ParticleKind::inlet) continue;
+    const auto g = static_cast<std::size_t>(P.tag[i]);
+    if (gate_specs_[g].drive != GateDrive::velocity) continue;
+    std::array<int, 4> key{static_cast<int>(g), 0, 0, 0};
+    if (!openings_.all()[g].place.is_port()) {
+      const Vec3 foot = Vec3{P.x[i], P.y[i], P.z[i]} + static_cast<double>(depth_[i]) * inward_[i];
+      for (int a = 0; a < 3; ++a) key[static_cast<std::size_t>(a) + 1] = static_cast<int>(std::floor((foot[a] - part_.lattice.origin[a]) / dx_));
+    }
+    const auto [at, added] = column_at.emplace(key, static_cast<std::int32_t>(column_gate_.size()));
+    if (added) {
+      column_gate_.push_back(static_cast<std::uint32_t>(g));
+      ++gate_columns_[g];
+    }
+    column_of_[i] = at->second;
+  }
+  column_pressure_.assign(column_gate_.size(), 0.0);
+}
+
+PartDiagnostics DarcyPartSolver::diagnostics() const {
+  const Particles& P = particles_;
+  PartDiagnostics d;
+  d.time = time_;
+  d.filled_fraction = filled_fraction();
+  d.gate_pressures = gate_pressure_;
+  d.gate_flow_rates = gate_flux_;
+  d.injected_volume = injected_volume_;
+  d.vented_volume = vented_volume_;
+  d.resin_volume = resin_volume();
+  d.total_particles = P.size();
+  d.steps = steps_;
+  d.rest_density = rest_density_;
+  const double nan = std::nan("");
+  d.front_min = {nan, nan, nan};
+  d.front_max = {nan, nan, nan};
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!cavity(i) || fill_[i] <= 0.0) continue;
+    ++d.resin_particles;
+    d.max_speed = std::max(d.max_speed, std::sqrt(P.vx[i] * P.vx[i] + P.vy[i] * P.vy[i] + P.vz[i] * P.vz[i]));
+    const Vec3 x{P.x[i], P.y[i], P.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      d.front_min[a] = std::isnan(d.front_min[a]) ? x[a] - 0.5 * dx_ : std::min(d.front_min[a], x[a] - 0.5 * dx_);
+      d.front_max[a] = std::isnan(d.front_max[a]) ? x[a] + 0.5 * dx_ : std::max(d.front_max[a], x[a] + 0.5 * dx_);
+    }
+  }
+  return d;
 }
 
 std::string DarcyPartSolver::check_health() const {

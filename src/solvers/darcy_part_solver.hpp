@@ -10,8 +10,8 @@
 //   G = Q / (A k_n) (the flux of the last step, or eps U A for a velocity gate): linearly behind a face,
 //   p = P + s G at depth s; as 1/r inside a port, p = P + G r0 (r0 / r - 1), the field of a point source
 //   in 3D (2D's continues as r0 ln(r0 / r));
-// - a velocity gate is one unknown, its pressure P, with its buffer tied to it and its flux eps U A the
-//   source; a pressure gate's buffer is known;
+// - a velocity gate's buffer is in columns normal to its surface, each one unknown pressure with its
+//   share of the flux eps U A the source (a port is one column); a pressure gate's buffer is known;
 // - a vent's ambient nodes hold p = 0, or, once the resin is at their mirror image across the vent's
 //   surface, that node's pressure with its sign turned, scaled by the depths (as in 2D).
 #include <memory>
@@ -25,6 +25,7 @@
 #include "geometry/part_boundary.hpp"
 #include "geometry/part_openings.hpp"
 #include "geometry/part_seeding.hpp"
+#include "output/part_run_output.hpp"
 #include "physics/darcy_pressure_system.hpp"
 #include "physics/pair_pressure_system.hpp"
 #include "physics/part_laplacian.hpp"
@@ -62,6 +63,8 @@ class DarcyPartSolver {
   const std::vector<double>& gate_pressures() const { return gate_pressure_; }
   const std::vector<double>& gate_flow_rates() const { return gate_flux_; }
   void set_gates(const std::vector<GateState>& states);
+  PartDiagnostics diagnostics() const;
+  static constexpr std::int32_t kCavityTag = -3;  // tag of a cavity node (kind resin once it holds some)
   // Non-finite values or a failed pressure solve: the reason; empty when sound.
   std::string check_health() const;
   const LinearSolveReport& last_solve() const { return last_solve_; }
@@ -73,6 +76,8 @@ class DarcyPartSolver {
  private:
   void seed(const std::vector<BoundaryNode>& boundary);
   void build_operator();
+  void build_gate_columns();
+  void cut_pairs_outside_gates();
   void find_vent_mirrors();
   void assign_roles();
   double continuation(std::size_t gate, std::size_t i) const;
@@ -103,8 +108,6 @@ class DarcyPartSolver {
     return di * di + dj * dj + dk * dk;
   }
 
-  static constexpr std::int32_t kCavityTag = -3;
-
   SeededPart part_;
   PartOpenings openings_;
   std::vector<GateSpec> gate_specs_;
@@ -134,7 +137,13 @@ class DarcyPartSolver {
   std::vector<std::uint8_t> dry_wall_;  // per particle: a wall whose image is not full (see assign_roles)
   std::vector<GateState> gate_state_;
   std::vector<double> gate_pressure_, gate_flux_;
-  std::vector<int> gate_unknown_;
+  // A velocity gate's columns (build_gate_columns): per particle its column (-1: none), per column its
+  // gate, unknown and pressure, per gate its number of columns.
+  std::vector<std::int32_t> column_of_;
+  std::vector<std::uint32_t> column_gate_;
+  std::vector<int> column_unknown_;
+  std::vector<double> column_pressure_;
+  std::vector<std::size_t> gate_columns_;
   PressureRoles roles_;
   PairPressureSystem system_;
   Eigen::VectorXd rhs_, solution_;
@@ -146,7 +155,7 @@ class DarcyPartSolver {
   double dt_ = 0.0, time_ = 0.0;
   long long steps_ = 0, solves_ = 0, iterations_ = 0;
   bool scheduled_gates_ = false;
-  double max_gate_velocity_ = 0.0;
+  double max_gate_velocity_ = 0.0, rest_density_ = 0.0;
   std::string failure_;
 };
 

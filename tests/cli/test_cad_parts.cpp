@@ -199,16 +199,6 @@ TEST(CadPart, CheckWritesTheSeedingForParaViewOnlyForA3DPart) {
   EXPECT_FALSE(fs::exists(dir.path() / "flat"));
 }
 
-TEST(CadPart, RunningAPartIsRefusedUntilThe3DSolversExist) {
-  TempDir dir;
-  const CommandResult r = run_lcmsph({"run", kExample, "--out", (dir.path() / "out").string()});
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(split_lines(r.output).size(), 1u) << r.output;
-  EXPECT_NE(r.output.find("key 'simulation.dimension': running a 3D part is not available yet"), std::string::npos)
-      << r.output;
-  EXPECT_FALSE(fs::exists(dir.path() / "out"));
-}
-
 TEST(CadPart, TwoDAndThreeDKeepTheirOwnMoldKeys) {
   TempDir dir;
   const std::string strip = std::string(LCMSPH_TEST_DATA) + "/strip_short.toml";

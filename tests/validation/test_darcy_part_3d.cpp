@@ -10,7 +10,10 @@
 #include <numbers>
 #include <vector>
 
+#include "case/case_loader.hpp"
+#include "darcy_fill_oracle.hpp"
 #include "geometry/closed_surface.hpp"
+#include "geometry/mold.hpp"
 #include "solvers/darcy_part_solver.hpp"
 #include "test_surfaces.hpp"
 
@@ -272,6 +275,43 @@ TEST(DarcyPart3d, AnOrthotropicPreformFillsTheEllipsoidOfItsPrincipalPermeabilit
     EXPECT_NEAR(extent[0] / extent[2], 2.0, 0.03 * 2.0);
   }
   EXPECT_LT(error_13[1], error_13[0]);
+}
+
+// Case 1 extruded into a 4 mm thick box (examples/cad/case1_extruded.toml, read from its STL file) fills
+// as the 2D case does: Darcy walls slip, so the faces change nothing. Against the finite-volume oracle
+// of the 2D case (tests/support/darcy_fill_oracle, an independent discretisation): the filled fraction
+// U w t / A exactly until the resin reaches a vent, and the gate pressure within 2 % at 0.5 and 1.0 s
+// (measured -1.5 % and -1.0 %; the 2D darcy_cv solver's is -3.6 % and -2.9 %: docs/3d-validation.md).
+TEST(DarcyPart3d, CaseOneExtrudedFillsAsTheTwoDimensionalOracle) {
+  const Case c3 = load_case(std::string(LCMSPH_EXAMPLES) + "/cad/case1_extruded.toml", {});
+  const Case c2 = load_case(std::string(LCMSPH_EXAMPLES) + "/paper/case1_single_gate.toml", {});
+  const Mold mold(c2.mold, c2.gates, c2.vents);
+  oracle::DarcyFillOracle fv(mold, oracle::settings_from_case(c2));
+  DarcyPartSolver s(c3);
+  EXPECT_NEAR(s.cavity_volume(), 0.08 * 0.03 * 0.004, 1e-12);
+  double last_start = 0.0, last_pressure = 0.0;
+  for (double t : {0.5, 1.0}) {
+    // A step's pressure is that of its start: the pressure at t lies between those of the steps
+    // starting either side of it.
+    double pressure = 0.0;
+    for (;;) {
+      const double start = s.time();
+      s.step();
+      ASSERT_EQ(s.check_health(), "");
+      const double p = s.gate_pressures()[0];
+      if (start >= t) {
+        pressure = last_pressure + (t - last_start) / (start - last_start) * (p - last_pressure);
+        last_start = start;
+        last_pressure = p;
+        break;
+      }
+      last_start = start;
+      last_pressure = p;
+    }
+    EXPECT_NEAR(s.filled_fraction(), s.time() / 2.4, 1e-6) << "before any vent: U w t / A";
+    fv.run_until(t);
+    EXPECT_NEAR(pressure / fv.state().gate_pressures[0], 1.0, 0.02) << "t = " << t << " s";
+  }
 }
 
 }  // namespace
