@@ -58,6 +58,7 @@ bool is_run_output(const fs::path& name) {
   const std::string n = name.string();
   for (const char* ours : {"case.toml", "geometry.json", "summary.json", "timeseries.csv", "timeseries.csv.partial",
                            "sensors.csv", "sensors.csv.partial", "fill_time.csv", "dry_spots.csv", "particles.pvd",
+                           "fill_time.vtp", "surface_fill_time.json",  // a 3D part's
                            "particles", "checkpoints", "figures"})
     if (n == ours) return true;
   return n.size() > 4 && n.compare(n.size() - 4, 4, ".tmp") == 0;  // left by a killed atomic write

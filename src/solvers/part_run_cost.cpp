@@ -15,7 +15,7 @@ namespace {
 // Measured on the curved panel (examples/cad, 1.3 mm, 308,000 particles; docs/3d-parts.md): peak
 // memory and the mean wall time per particle-step over its fill on 2 threads.
 constexpr double kBaseBytes = 60e6;  // the program, hypre and the CAD surface
-constexpr double kBytesPerParticle = 1100.0;
+constexpr double kBytesPerParticle = 850.0;
 constexpr double kSecondsPerParticleStep = 1.0e-6;
 constexpr double kSnapshotBytesPerParticle = 120.0, kRowBytes = 400.0;
 constexpr double kWeek = 7.0 * 24.0 * 3600.0;

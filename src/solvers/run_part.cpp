@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "common/atomic_file.hpp"
 #include "common/output_error.hpp"
 #include "output/progress.hpp"
 #include "output/summary_writer.hpp"
@@ -166,6 +167,7 @@ class PartRun {
 }  // namespace
 
 RunOutcome run_part_simulation(const Case& c, DarcyPartSolver& solver, const RunOptions& options) {
+  write_file_atomically(options.out_dir / "case.toml", c.toml_text);
   return PartRun(c, solver, options).run();
 }
 

@@ -93,6 +93,7 @@ TEST(PartRun, TheHemisphericalPortWritesItsResultsInThreeDimensionsAndItsFigures
   EXPECT_EQ(summary["dimension"], 3);
   EXPECT_EQ(summary["status"], "end_time");
   EXPECT_EQ(summary["solver"], "darcy_cv");
+  EXPECT_EQ(read_text(out / "case.toml").empty(), false);
   // The figures, drawn on the Agg backend with no display.
   const CommandResult plot = run_lcmsph({"plot", out.string()});
   ASSERT_EQ(plot.exit_code, 0) << plot.output;

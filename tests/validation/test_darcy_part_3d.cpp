@@ -1,5 +1,5 @@
 // The fixed-particle Darcy solver on 3D parts (solvers/darcy_part_solver) against the analytic fills of
-// a square duct and of a spherical and a hemispherical port (docs/3d-validation.md has the figures at
+// a square duct and of a spherical and a hemispherical port (docs/3d-parts.md has the figures at
 // finer resolutions): the parts are surfaces built in code, seeded as a CAD part is.
 #include <gtest/gtest.h>
 
@@ -231,7 +231,7 @@ Eigen::Vector3d front_extents(const DarcyPartSolver& s, double r0, double reach,
 // port's sphere, that of a whole region). Near the port its sphere still rounds the front: at a mean
 // radius of 5.5 r0, extent 1 over extent 3 is 3.9 % short of sqrt(K1 / K3) here (r0 = 2 dx), 4.1 % at
 // r0 = 3 dx and 5.5 % at 4 dx: the port's near field, which a finer lattice resolves more of, not the
-// lattice's error, which would shrink (docs/3d-validation.md). So the ratios are asked for within 3 %
+// lattice's error, which would shrink (docs/3d-parts.md). So the ratios are asked for within 3 %
 // at 8.25 r0, the axes within 2 degrees at both radii, and the near field's error to shrink between
 // them.
 TEST(DarcyPart3d, AnOrthotropicPreformFillsTheEllipsoidOfItsPrincipalPermeabilities) {
@@ -281,7 +281,7 @@ TEST(DarcyPart3d, AnOrthotropicPreformFillsTheEllipsoidOfItsPrincipalPermeabilit
 // as the 2D case does: Darcy walls slip, so the faces change nothing. Against the finite-volume oracle
 // of the 2D case (tests/support/darcy_fill_oracle, an independent discretisation): the filled fraction
 // U w t / A exactly until the resin reaches a vent, and the gate pressure within 2 % at 0.5 and 1.0 s
-// (measured -1.5 % and -1.0 %; the 2D darcy_cv solver's is -3.6 % and -2.9 %: docs/3d-validation.md).
+// (measured -1.5 % and -1.0 %; the 2D darcy_cv solver's is -3.6 % and -2.9 %: docs/3d-parts.md).
 TEST(DarcyPart3d, CaseOneExtrudedFillsAsTheTwoDimensionalOracle) {
   const Case c3 = load_case(std::string(LCMSPH_EXAMPLES) + "/cad/case1_extruded.toml", {});
   const Case c2 = load_case(std::string(LCMSPH_EXAMPLES) + "/paper/case1_single_gate.toml", {});

@@ -56,12 +56,14 @@ def read_surface(path: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def view_from(vertices: np.ndarray, triangles: np.ndarray, wet: np.ndarray) -> tuple[float, float]:
-    """(elevation, azimuth) looking at the wetted side: from below when the wetted faces face down
-    more than up (a port on a floor), from above otherwise."""
+    """(elevation, azimuth) looking at the wetted side: from below when the wetted area facing down is
+    over twice that facing up (a port on a floor), from above otherwise."""
     corners = vertices[triangles[wet]] if wet.any() else vertices[triangles]
-    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])  # area-weighted
-    mean = normals.sum(axis=0)
-    return (-28.0 if mean[2] < -1e-12 * np.abs(normals).sum() else 28.0), -58.0
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])  # twice the areas
+    areas = np.linalg.norm(normals, axis=1)
+    nz = normals[:, 2] / np.where(areas > 0, areas, 1.0)
+    up, down = areas[nz > 0.3].sum(), areas[nz < -0.3].sum()
+    return (-28.0 if down > 2.0 * up else 28.0), -58.0
 
 
 def _surface_axes(fig, position, vertices: np.ndarray, view=(28.0, -58.0)):
