@@ -83,10 +83,6 @@ std::unique_ptr<DarcyPartSolver> make_part_solver(const Case& c, const RunArgume
                                                  solver_name(c.simulation.solver)));
   if (c.simulation.gravity.x != 0.0 || c.simulation.gravity.y != 0.0)
     return fail("simulation.gravity", "gravity in a 3D part is not available yet");
-  for (const VentSpec& v : c.vents)
-    if (v.closes())
-      return fail(fmt::format("vent.{}.{}", v.name, v.close_at ? "close_at" : "close_when"),
-                  "closing a 3D part's vent is not available yet: its vents stay open");
   if (c.air.models_trapped_air())
     fmt::print(stderr, "warning: {}: a 3D part's trapped air is not modelled yet: its dry spots fill as if vented "
                        "(as air.trapped = \"escapes\")\n", args.case_file);

@@ -180,6 +180,7 @@ inline constexpr const char* kVentArrival = "arrival";  // close_when: when resi
 struct SensorSpec {
   std::string name;
   Vec2 at;
+  Vec3 at_3d = {};  // 3D: where it is (at is 2D's)
 };
 
 // The Darcy-projection solver (simulation.solver = "darcy"): one pressure solve per step.

@@ -72,6 +72,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
     auto openings = case_detail::read_part_openings(root);
     result.gates = std::move(openings.gates);
     result.vents = std::move(openings.vents);
+    result.sensors = case_detail::read_sensors(root, 3);
     case_detail::check_gate_sensors(root, result.gates, result.sensors);
     case_detail::check_vent_sensors(root, result.vents, result.sensors);
     case_detail::reject_entries_not_in_3d(root);
@@ -81,7 +82,7 @@ Case read_case(const TomlValue& tree, const std::string& name) {
     auto openings = case_detail::read_openings(root, mold.named_holes);
     result.gates = std::move(openings.gates);
     result.vents = std::move(openings.vents);
-    result.sensors = case_detail::read_sensors(root);
+    result.sensors = case_detail::read_sensors(root, 2);
     case_detail::check_gate_sensors(root, result.gates, result.sensors);
     case_detail::check_vent_sensors(root, result.vents, result.sensors);
   }

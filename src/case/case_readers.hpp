@@ -60,7 +60,7 @@ void read_vent_closing(const TableReader& vent, VentSpec& spec);   // close_at/w
 MoldGeometry read_part_mold(const TableReader& mold, const std::string& case_name);
 // Its [[gate]] (at least one) and [[vent]] entries, placed by PartPlace's keys; from, to and hole refused.
 Openings read_part_openings(const TableReader& root);
-// The entries a 3D case cannot have yet ([[zone]], [[sensor]]): the first one fails.
+// The entries a 3D case cannot have yet ([[zone]]): the first one fails.
 void reject_entries_not_in_3d(const TableReader& root);
 
 // Reads [[gate]] and [[vent]] from the top level together: their names must be unique across both.
@@ -68,8 +68,8 @@ void reject_entries_not_in_3d(const TableReader& root);
 // pressure gate beats the front's p_c are checked after loading (solvers/case_checks).
 Openings read_openings(const TableReader& root, const std::vector<NamedHole>& holes);
 
-// The [[sensor]] entries, in file order (names unique among sensors).
-std::vector<SensorSpec> read_sensors(const TableReader& root);
+// The [[sensor]] entries, in file order (names unique among sensors); `at` is [x, y] in 2D, [x, y, z] in 3D.
+std::vector<SensorSpec> read_sensors(const TableReader& root, int dimension);
 // Every open_when / close_when of a gate names a [[sensor]].
 void check_gate_sensors(const TableReader& root, const std::vector<GateSpec>& gates, const std::vector<SensorSpec>& sensors);
 // Every close_when of a vent is "arrival" or names a [[sensor]].

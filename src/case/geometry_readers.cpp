@@ -265,13 +265,14 @@ TableReader named_entry(const TableReader& entry, const std::string& kind, std::
 
 }  // namespace
 
-std::vector<SensorSpec> read_sensors(const TableReader& root) {
+std::vector<SensorSpec> read_sensors(const TableReader& root, int dimension) {
   std::vector<SensorSpec> sensors;
   std::set<std::string> names_taken;
   for (const TableReader& entry : root.array_of_tables("sensor")) {
     SensorSpec spec;
     const TableReader sensor = named_entry(entry, "sensor", names_taken, spec.name);
-    spec.at = sensor.point("at");
+    if (dimension == 3) spec.at_3d = sensor.point3("at");
+    else spec.at = sensor.point("at");
     sensors.push_back(std::move(spec));
   }
   return sensors;

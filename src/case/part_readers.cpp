@@ -137,13 +137,8 @@ Openings read_part_openings(const TableReader& root) {
 }
 
 void reject_entries_not_in_3d(const TableReader& root) {
-  for (const char* kind : {"zone", "sensor"}) {
-    const std::vector<TableReader> entries = root.array_of_tables(kind);
-    if (!entries.empty())
-      entries.front().fail_table(fmt::format("[[{}]] entries of a 3D part are not available yet: a 3D case is read, "
-                                             "checked and seeded (lcmsph check), not yet run",
-                                             kind));
-  }
+  const std::vector<TableReader> zones = root.array_of_tables("zone");
+  if (!zones.empty()) zones.front().fail_table("[[zone]] entries of a 3D part are not available yet");
 }
 
 }  // namespace lcmsph::case_detail

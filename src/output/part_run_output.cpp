@@ -26,6 +26,9 @@ std::vector<std::string> part_timeseries_columns(const Case& c) {
                             "total_particles", "max_speed_m_s", "steps", "injected_mass_kg", "resin_mass_kg",
                             "vented_mass_kg", "mass_balance_error"})
     columns.emplace_back(extra);
+  // A vent that can close: 1 while it is open, 0 from its closing on (as in 2D).
+  for (const VentSpec& v : c.vents)
+    if (v.closes()) columns.push_back("vent_" + v.name + "_open");
   return columns;
 }
 
@@ -70,6 +73,12 @@ void PartFillTimes::update(const Particles& P, double time) {
     last_fill_[k] = fill;
   }
   last_time_ = time;
+}
+
+double PartFillTimes::fill_time_of(std::uint32_t particle) const {
+  const auto found = std::lower_bound(node_.begin(), node_.end(), particle);
+  return found != node_.end() && *found == particle ? fill_time_[static_cast<std::size_t>(found - node_.begin())]
+                                                    : std::nan("");
 }
 
 void PartFillTimes::write(const std::filesystem::path& dir) const {

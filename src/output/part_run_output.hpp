@@ -26,6 +26,8 @@ struct PartDiagnostics {
   Vec3 front_min{}, front_max{};  // the resin's extent (the nodes' centres +- dx / 2), m; NaN without resin
 };
 
+// The columns, with vent_<name>_open after them for each vent that can close (the run loop appends its
+// 1 or 0 to each row).
 std::vector<std::string> part_timeseries_columns(const Case& c);
 std::vector<double> part_timeseries_row(const PartDiagnostics& d);
 
@@ -36,6 +38,8 @@ class PartFillTimes {
   PartFillTimes(const Particles& particles, std::int32_t cavity_tag, double spacing);
   void update(const Particles& particles, double time);
   const std::vector<double>& fill_times() const { return fill_time_; }
+  // The fill time of cavity particle `particle` (NaN while not reached, or for another particle).
+  double fill_time_of(std::uint32_t particle) const;
   // fill_time.csv ("x_m,y_m,z_m,fill_time_s", "nan" for a node never reached) and fill_time.vtp (the
   // nodes as vertices with the point array fill_time_s), each written atomically. Throws OutputError.
   void write(const std::filesystem::path& dir) const;

@@ -61,6 +61,19 @@ DarcyPartSolver::DarcyPartSolver(const Case& c, SeededPart part)
   gate_flux_.assign(c.gates.size(), 0.0);
   set_gates(initial_gate_states(c.gates));
   build_gate_columns();
+  const std::size_t n = particles_.size();
+  filled_.assign(n, 0);
+  inflow_.assign(n, 0.0);
+  pressure_gradient_.assign(n, Vec3{});
+  vent_records_.resize(c.vents.size());
+  for (const SensorSpec& sensor : c.sensors) {
+    const std::optional<std::uint32_t> node = cavity_node_near(sensor.at_3d);
+    if (!node)
+      throw PartError(fmt::format("sensor.{}.at", sensor.name),
+                      fmt::format("{} lies outside the part: no node of its cavity within a spacing",
+                                  in_unit(sensor.at_3d, c.mold.unit)));
+    sensor_nodes_.push_back(*node);
+  }
   build_operator();
   linear_ = make_linear_solver(c.darcy.linear_solver, c.darcy.tolerance, particles_.size());
 }
@@ -124,10 +137,21 @@ void DarcyPartSolver::build_operator() {
   conductance_ = part_pair_conductances(nodes_, lists_, kernel_, dx_, conductivity_);
   cut_pairs_outside_gates();
   drop_pairs_without_conductance(lists_, conductance_);
-  filled_.assign(n, 0);
-  inflow_.assign(n, 0.0);
-  pressure_gradient_.assign(n, Vec3{});
   find_vent_mirrors();
+}
+
+// A closed vent's ambient nodes are walls from the next step on (each tied to its image across the
+// vent's surface, as every wall): the operator is built again, the fill kept.
+void DarcyPartSolver::close_vent(std::size_t vent) {
+  Particles& P = particles_;
+  if (!vent_records_.at(vent).open()) return;
+  vent_records_[vent].closed_at = time_;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (ambient(i) && static_cast<std::size_t>(P.tag[i]) == vent) {
+      P.kind[i] = ParticleKind::wall;
+      P.tag[i] = kWallTag;
+    }
+  build_operator();
 }
 
 void DarcyPartSolver::set_gates(const std::vector<GateState>& states) {
@@ -165,6 +189,29 @@ void DarcyPartSolver::step() {
       particles_.kind[i] = fill_[i] > 0.0 ? ParticleKind::resin : ParticleKind::air;
       particles_.m[i] = rest_density_ * fill_[i] * dx_ * dx_ * dx_;
     }
+}
+
+std::optional<std::uint32_t> DarcyPartSolver::cavity_node_near(Vec3 p) const {
+  LatticeIndex c;
+  for (int a = 0; a < 3; ++a) c[a] = static_cast<int>(std::floor((p[a] - part_.lattice.origin[a]) / dx_));
+  auto by_kji = [](const LatticeIndex& a, const LatticeIndex& b) { return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]); };
+  std::optional<std::uint32_t> best;
+  double best_distance = 0.0;
+  for (int dk = -1; dk <= 1; ++dk)
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const LatticeIndex n{c[0] + di, c[1] + dj, c[2] + dk};
+        const auto found = std::lower_bound(nodes_.begin(), nodes_.end(), n, by_kji);
+        if (found == nodes_.end() || *found != n) continue;
+        const auto i = static_cast<std::uint32_t>(found - nodes_.begin());
+        if (!cavity(i)) continue;
+        const double d = norm(part_.lattice.node(n) - p);
+        if (!best || d < best_distance) {
+          best = i;
+          best_distance = d;
+        }
+      }
+  return best;
 }
 
 PartDiagnostics DarcyPartSolver::diagnostics() const {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "boundary/gate_schedule.hpp"
+#include "boundary/vent_outflow.hpp"
 #include "case/case.hpp"
 #include "common/phase_timer.hpp"
 #include "geometry/part_boundary.hpp"
@@ -63,7 +64,15 @@ class DarcyPartSolver {
   const std::vector<double>& gate_pressures() const { return gate_pressure_; }
   const std::vector<double>& gate_flow_rates() const { return gate_flux_; }
   void set_gates(const std::vector<GateState>& states);
+  // Vent `vent` (the case's order) is clamped shut now: its ambient nodes are walls from the next step.
+  void close_vent(std::size_t vent);
+  // Per vent: what left through it (m^3 of the part's volume), when resin first did, when it closed.
+  const std::vector<VentRecord>& vent_records() const { return vent_records_; }
   PartDiagnostics diagnostics() const;
+  // The cavity node nearest to p among the 27 round its lattice cell; nullopt outside the part.
+  std::optional<std::uint32_t> cavity_node_near(Vec3 p) const;
+  // Per [[sensor]], in the case's order: the cavity node it reads.
+  const std::vector<std::uint32_t>& sensor_nodes() const { return sensor_nodes_; }
   static constexpr std::int32_t kCavityTag = -3;  // tag of a cavity node (kind resin once it holds some)
   // Non-finite values or a failed pressure solve: the reason; empty when sound.
   std::string check_health() const;
@@ -132,6 +141,8 @@ class DarcyPartSolver {
     double ratio;
   };
   std::vector<VentMirror> vent_mirrors_;
+  std::vector<VentRecord> vent_records_;
+  std::vector<std::uint32_t> sensor_nodes_;
   // Per particle: a wall's mirror image across the part's surface, the cavity node there (-1: none).
   std::vector<std::int32_t> wall_mirror_;
   std::vector<std::uint8_t> dry_wall_;  // per particle: a wall whose image is not full (see assign_roles)

@@ -130,9 +130,13 @@ void DarcyPartSolver::vent_and_inject() {
     if (!wet(i) || P.kind[i] == ParticleKind::inlet) continue;
     for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
       const std::uint32_t j = lists_.indices[k];
-      if (ambient(j)) vented_volume_ += pair_flux(i, k, j) * dt_ / eps_;
+      if (!ambient(j)) continue;
+      const double volume = pair_flux(i, k, j) * dt_ / eps_;
+      vented_volume_ += volume;
+      vent_records_[static_cast<std::size_t>(P.tag[j])].vented_volume += volume;
     }
   }
+  record_vent_arrivals(vent_records_, time_ + dt_);
   for (double q : gate_flux_) injected_volume_ += q * dt_ / eps_;
 }
 

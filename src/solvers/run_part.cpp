@@ -29,6 +29,12 @@ class PartRun {
         fill_times_(solver.particles(), DarcyPartSolver::kCavityTag, solver.spacing()),
         progress_(stderr, c.simulation.end_time, c.simulation.output_interval,
                   options.show_progress && stream_is_terminal(stderr)) {
+    if (!c.sensors.empty()) {
+      std::vector<std::string> columns = {"time_s"};  // as 2D's sensors.csv
+      for (const SensorSpec& s : c.sensors) columns.push_back("p_" + s.name + "_Pa");
+      for (const SensorSpec& s : c.sensors) columns.push_back("wet_" + s.name);
+      sensors_.emplace(options.out_dir / "sensors.csv", columns);
+    }
     if (c.output.snapshots) {
       std::filesystem::create_directories(options.out_dir / "particles");
       pvd_.emplace(options.out_dir / "particles.pvd");
@@ -48,11 +54,12 @@ class PartRun {
  private:
   std::optional<RunStatus> advance() {
     const double before = solver_.filled_fraction();
-    // The gates' ramps and times (a part has no sensors yet: no gate opens on one).
+    // The gates' ramps, times and sensors.
     std::vector<GateState> states;
-    for (const GateSpec& g : case_.gates)
-      states.push_back(gate_state(g, solver_.time(), [](const std::string&) { return std::nan(""); }));
+    const auto first_wet = [this](const std::string& name) { return sensor_first_wet(name); };
+    for (const GateSpec& g : case_.gates) states.push_back(gate_state(g, solver_.time(), first_wet));
     solver_.set_gates(states);
+    close_vents_due();
     solver_.step();
     const std::string problem = solver_.check_health();
     if (!problem.empty()) {
@@ -85,9 +92,44 @@ class PartRun {
     return status;
   }
 
+  // A vent closes at its time, or after the step in which resin first left through it.
+  void close_vents_due() {
+    for (std::size_t v = 0; v < case_.vents.size(); ++v) {
+      const VentSpec& spec = case_.vents[v];
+      const VentRecord& record = solver_.vent_records()[v];
+      if (!record.open()) continue;
+      const bool at_time = spec.close_at && solver_.time() >= *spec.close_at * (1.0 - 1e-12);
+      const bool on_arrival = spec.close_when == kVentArrival && !std::isnan(record.arrival);
+      const bool on_sensor = !spec.close_when.empty() && spec.close_when != kVentArrival &&
+                             !std::isnan(sensor_first_wet(spec.close_when));
+      if (at_time || on_arrival || on_sensor) solver_.close_vent(v);
+    }
+  }
+
+  // A sensor is wet once its node's fill passes 1/2 (the fill-time map's time); NaN before.
+  double sensor_first_wet(const std::string& name) const {
+    for (std::size_t s = 0; s < case_.sensors.size(); ++s)
+      if (case_.sensors[s].name == name) return fill_times_.fill_time_of(solver_.sensor_nodes()[s]);
+    return std::nan("");
+  }
+  double sensor_pressure(std::size_t s) const {
+    const std::uint32_t node = solver_.sensor_nodes()[s];
+    return std::isnan(fill_times_.fill_time_of(node)) ? std::nan("") : solver_.particles().p[node];
+  }
+
   void sample() {
+    if (sensors_) {
+      std::vector<double> row = {solver_.time()};
+      for (std::size_t s = 0; s < case_.sensors.size(); ++s) row.push_back(sensor_pressure(s));
+      for (std::size_t s = 0; s < case_.sensors.size(); ++s)
+        row.push_back(std::isnan(sensor_first_wet(case_.sensors[s].name)) ? 0.0 : 1.0);
+      sensors_->append(row);
+    }
     const PartDiagnostics d = solver_.diagnostics();
-    series_.append(part_timeseries_row(d));
+    std::vector<double> row = part_timeseries_row(d);
+    for (std::size_t v = 0; v < case_.vents.size(); ++v)
+      if (case_.vents[v].closes()) row.push_back(solver_.vent_records()[v].open() ? 1.0 : 0.0);
+    series_.append(row);
     for (std::size_t g = 0; g < d.gate_pressures.size(); ++g)
       max_gate_pressure_[g] = std::max(max_gate_pressure_[g], d.gate_pressures[g]);
     while (next_output_ <= solver_.time() * (1.0 + 1e-12)) next_output_ += case_.simulation.output_interval;
@@ -104,6 +146,7 @@ class PartRun {
 
   RunOutcome finish(RunStatus status) {
     series_.finish();
+    if (sensors_) sensors_->finish();
     fill_times_.write(options_.out_dir);
     fill_times_.write_surface(options_.out_dir / "surface_fill_time.json", solver_.part().surface, solver_.part().lattice);
     RunOutcome outcome;
@@ -128,6 +171,16 @@ class PartRun {
   nlohmann::json extra_summary() const {
     const PartDiagnostics d = solver_.diagnostics();
     nlohmann::json vents = nlohmann::json::object();
+    auto number = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
+    for (std::size_t v = 0; v < case_.vents.size(); ++v) {
+      const VentRecord& r = solver_.vent_records()[v];
+      vents[case_.vents[v].name] = {{"vented_volume_m3", r.vented_volume}, {"arrival_s", number(r.arrival)},
+                                    {"closed_at_s", number(r.closed_at)}};
+    }
+    nlohmann::json sensors = nlohmann::json::object();
+    for (std::size_t s = 0; s < case_.sensors.size(); ++s)
+      sensors[case_.sensors[s].name] = {{"first_wet_s", number(sensor_first_wet(case_.sensors[s].name))},
+                                        {"last_pressure_Pa", number(sensor_pressure(s))}};
     std::size_t cavity = 0;
     for (std::int32_t tag : solver_.particles().tag) cavity += tag == DarcyPartSolver::kCavityTag;
     const long long solves = solver_.pressure_solves();
@@ -143,6 +196,8 @@ class PartRun {
             {"vented_volume_m3", d.vented_volume},
             {"resin_volume_m3", d.resin_volume},
             {"filled_fraction", d.filled_fraction},
+            {"vents", vents},
+            {"sensors", sensors},
             {"dry_nodes", static_cast<std::size_t>(std::count_if(fill_times_.fill_times().begin(),
                                                                  fill_times_.fill_times().end(),
                                                                  [](double t) { return std::isnan(t); }))}};
@@ -155,6 +210,7 @@ class PartRun {
   PartFillTimes fill_times_;
   ProgressReporter progress_;
   std::optional<PvdCollection> pvd_;
+  std::optional<TimeseriesWriter> sensors_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   double next_output_ = 0.0, next_snapshot_ = 0.0, snapshot_interval_ = 0.0;
   int snapshots_ = 0, signal_ = 0;

@@ -4,6 +4,7 @@
 // cannot do yet is refused with one line naming its key.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -24,7 +25,7 @@ using lcmsph_cli_test::TempDir;
 
 const std::string kHemisphere = std::string(LCMSPH_EXAMPLES) + "/cad/hemisphere_radial.toml";
 const std::vector<std::string> kCoarse = {"--set", "sph.spacing=3e-3", "--set", "simulation.end_time=30",
-                                          "--set", "simulation.output_interval=5"};
+                                          "--set", "simulation.output_interval=5", "--set", "vent.top.close_at=10.0"};
 
 std::vector<std::string> csv_header(const fs::path& file) {
   std::ifstream in(file);
@@ -81,6 +82,9 @@ TEST(PartRun, TheHemisphericalPortWritesItsResultsInThreeDimensionsAndItsFigures
   EXPECT_GT(injected, 0.0);
   EXPECT_NEAR(last[column(header, "resin_volume_m3")], injected, 1e-6 * injected);  // to the solves' tolerance
   EXPECT_NEAR(last[column(header, "p_port_Pa")], 1e5, 1e-6);
+  // The top vent, clamped shut at 10 s: open in the rows before, closed after.
+  EXPECT_EQ(rows.front()[column(header, "vent_top_open")], 1.0);
+  EXPECT_EQ(last[column(header, "vent_top_open")], 0.0);
   // The fill-time map: z_m, and the nodes reached by the front's radius of the exact solution.
   EXPECT_EQ(csv_header(out / "fill_time.csv"), (std::vector<std::string>{"x_m", "y_m", "z_m", "fill_time_s"}));
   EXPECT_TRUE(fs::is_regular_file(out / "fill_time.vtp"));
@@ -93,6 +97,10 @@ TEST(PartRun, TheHemisphericalPortWritesItsResultsInThreeDimensionsAndItsFigures
   EXPECT_EQ(summary["dimension"], 3);
   EXPECT_EQ(summary["status"], "end_time");
   EXPECT_EQ(summary["solver"], "darcy_cv");
+  const double closed_at = summary["vents"]["top"]["closed_at_s"].get<double>();
+  EXPECT_GE(closed_at, 10.0);
+  EXPECT_LT(closed_at, 12.0);
+  EXPECT_EQ(summary["vents"]["top"]["vented_volume_m3"].get<double>(), 0.0);
   EXPECT_EQ(read_text(out / "case.toml").empty(), false);
   // The figures, drawn on the Agg backend with no display.
   const CommandResult plot = run_lcmsph({"plot", out.string()});
@@ -115,7 +123,6 @@ TEST(PartRun, WhatAThreeDRunCannotDoYetIsRefusedWithItsKey) {
   };
   const std::vector<Refusal> refusals = {
       {{"simulation.solver=\"wcsph\""}, "simulation.solver", "does not run a 3D part yet"},
-      {{"vent.top.close_at=5.0"}, "vent.top.close_at", "closing a 3D part's vent is not available yet"},
       {{"simulation.gravity=[0.0, -9.81]"}, "simulation.gravity", "gravity in a 3D part is not available yet"},
   };
   for (const Refusal& refusal : refusals) {
@@ -132,6 +139,100 @@ TEST(PartRun, WhatAThreeDRunCannotDoYetIsRefusedWithItsKey) {
     EXPECT_NE(lines[0].find(refusal.reason), std::string::npos) << lines[0];
     EXPECT_FALSE(fs::exists(out / "summary.json"));
   }
+}
+
+// An STL box of lo..hi millimetres.
+std::string box_stl(const double lo[3], const double hi[3]) {
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  auto vertex = [&](int k) {
+    return std::to_string(k & 1 ? hi[0] : lo[0]) + " " + std::to_string(k & 2 ? hi[1] : lo[1]) + " " +
+           std::to_string(k & 4 ? hi[2] : lo[2]);
+  };
+  std::string text = "solid box\n";
+  for (const auto& q : quads) {
+    const int triangles[2][3] = {{q[0], q[1], q[2]}, {q[0], q[2], q[3]}};
+    for (const auto& t : triangles) {
+      text += "  facet normal 0 0 0\n    outer loop\n";
+      for (int v : t) text += "      vertex " + vertex(v) + "\n";
+      text += "    endloop\n  endfacet\n";
+    }
+  }
+  return text + "endsolid box\n";
+}
+
+// A sensor half way along a duct (40 x 6 x 6 mm, a velocity gate on its x = 0 end, 0.01 m/s) is wet
+// when the front passes its node, at 20.5 mm / U = 2.05 s; a side vent closes then, on the sensor.
+TEST(PartRun, ASensorInADuctIsWetWhenTheFrontPassesItAndClosesAVent) {
+  TempDir dir;
+  const double lo[3] = {0, 0, 0}, hi[3] = {40, 6, 6};
+  std::ofstream(dir.path() / "duct.stl") << box_stl(lo, hi);
+  std::ofstream(dir.path() / "duct.toml") << R"([simulation]
+dimension = 3
+solver = "darcy_cv"
+end_time = 3.0
+output_interval = 0.5
+
+[resin]
+viscosity = 0.1
+density = 1000.0
+
+[preform]
+porosity = 0.5
+permeability = 1e-10
+
+[sph]
+spacing = 1e-3
+
+[mold]
+file = "duct.stl"
+unit = "mm"
+
+[[gate]]
+name = "inlet"
+centre = [0.0, 0.003, 0.003]
+normal = [-1.0, 0.0, 0.0]
+along = [0.0, 1.0, 0.0]
+size = [0.0062, 0.0062]
+velocity = 0.01
+
+[[vent]]
+name = "outlet"
+centre = [0.04, 0.003, 0.003]
+normal = [1.0, 0.0, 0.0]
+along = [0.0, 1.0, 0.0]
+size = [0.0062, 0.0062]
+
+[[vent]]
+name = "side"
+centre = [0.035, 0.0, 0.003]
+normal = [0.0, -1.0, 0.0]
+radius = 0.002
+close_when = "mid"
+
+[[sensor]]
+name = "mid"
+at = [0.0205, 0.0025, 0.0025]
+)";
+  const fs::path out = dir.path() / "out";
+  const CommandResult r = run_lcmsph({"run", (dir.path() / "duct.toml").string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  const double wet = summary["sensors"]["mid"]["first_wet_s"].get<double>();
+  EXPECT_NEAR(wet, 2.05, 0.01 * 2.05);
+  const double closed = summary["vents"]["side"]["closed_at_s"].get<double>();
+  EXPECT_GE(closed, wet);
+  EXPECT_LT(closed, wet + 0.1);
+  EXPECT_TRUE(summary["vents"]["outlet"]["closed_at_s"].is_null());
+  EXPECT_EQ(csv_header(out / "sensors.csv"), (std::vector<std::string>{"time_s", "p_mid_Pa", "wet_mid"}));
+  // Once wet, the sensor reads the linear field: eps U mu (x_f - x) / K, the front 30 mm along at 3 s.
+  const double pressure = summary["sensors"]["mid"]["last_pressure_Pa"].get<double>();
+  EXPECT_NEAR(pressure, 0.5 * 0.01 * 0.1 * (0.030 - 0.0205) / 1e-10, 0.05 * 0.5 * 0.01 * 0.1 * 0.0095 / 1e-10);
+  // A sensor outside the part is refused, naming it.
+  const CommandResult refused = run_lcmsph({"run", (dir.path() / "duct.toml").string(), "--out", (dir.path() / "o2").string(),
+                                            "--set", "sensor.mid.at=[0.05, 0.003, 0.003]"});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("key 'sensor.mid.at'"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("lies outside the part"), std::string::npos) << refused.output;
 }
 
 }  // namespace

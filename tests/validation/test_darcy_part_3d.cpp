@@ -130,6 +130,44 @@ TEST(DarcyPart3d, ASquareDuctFillsAtUtWithTheLinearGatePressure) {
   EXPECT_NEAR(s.injected_volume(), s.resin_volume() + s.vented_volume(), 1e-9 * s.cavity_volume());
 }
 
+// The duct at 1 bar with its vent closing when the resin first leaves through it: from then on the
+// vent's air is a wall, nothing more leaves, the last dry nodes fill, and the resin comes to rest at
+// the gate's pressure (no flow, a uniform field).
+TEST(DarcyPart3d, AVentThatClosesOnArrivalStopsTheOutflowAndTheFullDuctComesToRest) {
+  const double dx = 1e-3, L = 40 * dx, w = 6 * dx, P = 1e5;
+  SeededPart part = seeded(test_surfaces::box({0, 0, 0}, {L, w, w}, true), dx);
+  part.surface.named_surfaces["inlet"] = {5};
+  part.surface.named_surfaces["outlet"] = {6};
+  Case c = base_case(dx, 100.0);
+  c.gates = {gate({PartPlaceShape::surface, "inlet"}, GateDrive::pressure, P)};
+  VentSpec vent;
+  vent.name = "outlet";
+  vent.part = {PartPlaceShape::surface, "outlet"};
+  vent.close_when = kVentArrival;
+  c.vents = {vent};
+  DarcyPartSolver s(c, std::move(part));
+  while (std::isnan(s.vent_records()[0].arrival) && s.time() < c.simulation.end_time) s.step();
+  ASSERT_FALSE(std::isnan(s.vent_records()[0].arrival));
+  const double q_arrival = s.gate_flow_rates()[0];
+  s.close_vent(0);
+  const double vented = s.vented_volume();
+  EXPECT_GT(vented, 0.0);
+  for (int k = 0; k < 300 && s.filled_fraction() < 1.0 - 1e-9; ++k) s.step();
+  for (int k = 0; k < 5; ++k) s.step();
+  ASSERT_EQ(s.check_health(), "");
+  EXPECT_EQ(s.vented_volume(), vented) << "nothing leaves through a closed vent";
+  // Every node full; the last step's overshoot (at most C h / dx of a node, 0.375, on the last layer's
+  // 36 of 1,440 nodes) has nowhere to spill and stays, as in 2D, with the balance.
+  EXPECT_GE(s.filled_fraction(), 1.0 - 1e-9);
+  EXPECT_LE(s.filled_fraction(), 1.0 + 0.375 * 36.0 / 1440.0);
+  EXPECT_LT(std::abs(s.gate_flow_rates()[0]), 1e-4 * q_arrival) << "at rest";
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    if (s.particles().tag[i] == DarcyPartSolver::kCavityTag) {
+      ASSERT_NEAR(s.particles().p[i], P, 1e-3 * P);
+    }
+  EXPECT_NEAR(s.injected_volume(), s.resin_volume() + s.vented_volume(), 1e-6 * s.cavity_volume());
+}
+
 // The front's radius from the resin's volume outside the port: (4/3) pi (rf^3 - r0^3) x the share of
 // the sphere the part holds.
 double front_radius(const DarcyPartSolver& s, double r0, double share) {
