@@ -78,11 +78,6 @@ std::unique_ptr<DarcyPartSolver> make_part_solver(const Case& c, const RunArgume
                case_key_error(read_case_file(args.case_file), args.case_file, args.overrides, key, message).what());
     return nullptr;
   };
-  if (c.simulation.solver != SolverKind::darcy_cv)
-    return fail("simulation.solver", fmt::format("\"{}\" does not run a 3D part yet: \"darcy_cv\" does",
-                                                 solver_name(c.simulation.solver)));
-  if (c.simulation.gravity.x != 0.0 || c.simulation.gravity.y != 0.0)
-    return fail("simulation.gravity", "gravity in a 3D part is not available yet");
   if (c.air.models_trapped_air())
     fmt::print(stderr, "warning: {}: a 3D part's trapped air is not modelled yet: its dry spots fill as if vented "
                        "(as air.trapped = \"escapes\")\n", args.case_file);

@@ -59,8 +59,18 @@ std::vector<GeometryProblem> check_sensors(const Case& c) {
 
 }  // namespace
 
+// What a 3D part cannot run yet (its file's own checks come with its seeding, geometry/part_seeding).
+std::vector<GeometryProblem> check_part_case(const Case& c) {
+  if (c.simulation.solver != SolverKind::darcy_cv)
+    return {{"simulation.solver", fmt::format("\"{}\" does not run a 3D part yet: \"darcy_cv\" does",
+                                              solver_name(c.simulation.solver))}};
+  if (c.simulation.gravity.x != 0.0 || c.simulation.gravity.y != 0.0)
+    return {{"simulation.gravity", "gravity in a 3D part is not available yet"}};
+  return {};
+}
+
 std::vector<GeometryProblem> check_loaded_case(const Case& c) {
-  if (c.simulation.dimension == 3) return {};  // the part's own checks come with its seeding (geometry/part_seeding)
+  if (c.simulation.dimension == 3) return check_part_case(c);
   const SolverEntry& solver = solver_entry(c.simulation.solver);
   auto problems = check_solver_gates(c);
   if (problems.empty()) problems = check_gate_pressures(c);

@@ -13,8 +13,9 @@
 namespace lcmsph {
 
 // The problems, in that order, each check running only when the ones before found nothing (a mold
-// that is not one has no zones to check); empty when the case is sound. None for a 3D part: reading
-// its file and seeding it checks it (seed_part() of geometry/part_seeding.hpp).
+// that is not one has no zones to check); empty when the case is sound. For a 3D part, what it cannot
+// run yet (another solver than darcy_cv, gravity); reading its file and seeding it checks the rest
+// (seed_part() of geometry/part_seeding.hpp).
 std::vector<GeometryProblem> check_loaded_case(const Case& c);
 
 // load_case_from_string, then check_loaded_case: the first problem becomes the CaseError
