@@ -13,8 +13,8 @@ namespace lcmsph {
 
 // A velocity gate's buffer in columns, each one unknown pressure fed its share of the gate's flux, as
 // the 2D gates' (boundary/darcy_gates): the paper's gate drives the resin at a uniform velocity U over
-// its surface (one pressure over the whole gate put the flux at its ends: case 1 extruded, a gate
-// pressure 3 % below the 2D one). A column is the buffer nodes whose feet on the surface lie in one
+// its surface (one pressure over the whole gate puts more of the flux at its ends, for a lower gate
+// pressure: 0.4 % on case 1 extruded). A column is the buffer nodes whose feet on the surface lie in one
 // lattice cell. A port is one column: its resin is a reservoir at one pressure, the pump setting the
 // rate.
 void DarcyPartSolver::build_gate_columns() {
@@ -43,10 +43,10 @@ void DarcyPartSolver::build_gate_columns() {
 
 // A gate's buffer feeds the part through its opening only: a pair from a buffer node to a cavity node
 // or a wall (tied to its image inside) that crosses the part's surface beside the opening is cut (both
-// ways), as the 2D gates cut theirs
-// (boundary/darcy_gates). The crossing is where the pair meets the buffer node's tangent plane of the
-// surface; the opening there is the one PartOpenings::at gives its nearest surface point. Left, a
-// gate of case 1 extruded fed the nodes beyond its ends, a wider gate: its pressure 5 % low.
+// ways), as the 2D gates cut theirs (boundary/darcy_gates). The crossing is where the pair meets the
+// buffer node's tangent plane of the surface; the opening there is the one PartOpenings::at gives its
+// nearest surface point. Left, a gate of case 1 extruded fed the nodes beyond its ends, a wider gate:
+// its pressure 1.5 % lower.
 void DarcyPartSolver::cut_pairs_outside_gates() {
   const Particles& P = particles_;
   const SurfaceMesh& mesh = part_.surface;

@@ -46,8 +46,8 @@ Vec3 DarcyPartSolver::upstream_gradient(std::size_t i) const {
 // The known pressures of the dry nodes within the filled nodes' support: the field continued linearly
 // across the front, from the nearest node of the front holding resin (its isobar p_c (f - 1/2) dx ahead
 // of its centre along the flow, with the gradient behind it). At p_c, the dry nodes two and three
-// spacings ahead stood for an isobar nearer than the front: a duct's gate pressure 1.3 % low on average
-// and swinging by 2 % as each layer filled.
+// spacings ahead stood for an isobar nearer than the front: a duct's gate pressure swung by 3 % as each
+// layer filled.
 void DarcyPartSolver::continue_front_pressures() {
   const Particles& P = particles_;
   const std::size_t n = P.size();
@@ -101,15 +101,14 @@ void DarcyPartSolver::assign_roles() {
   // A wall is the preform mirrored: it takes part where its image across the surface is resin, and
   // holds its image's pressure where that is not full yet, the flux it takes going to its image's fill
   // (a wall ahead of the front taking part conducted the resin past the front to the dry nodes beyond
-  // it, and the field's isobar sat 0.3 dx behind the front: a duct's gate pressure 3.7 % low at a
-  // quarter full).
+  // it).
   dry_wall_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (wall_mirror_[i] >= 0) dry_wall_[i] = !filled_[static_cast<std::size_t>(wall_mirror_[i])];
   // A wall whose image holds resin is tied to it (its pressure the image's: no flux across the surface);
   // one with no image on the lattice (beside an edge or a corner) is an unknown of its own where it
   // touches the resin, as in 2D. Each its own unknown, the walls made the pressure system of a thin
-  // shell, two walls to a cavity node, take 28 AMG iterations instead of 8.
+  // shell, two walls to a cavity node, take 28 AMG iterations instead of 14.
   for (std::size_t i = 0; i < n; ++i)
     if (filled_[i] || (P.kind[i] == ParticleKind::wall && wall_mirror_[i] < 0 && touches_wet(i)))
       roles_.unknown[i] = static_cast<int>(u++);
