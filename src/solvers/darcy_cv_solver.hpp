@@ -21,6 +21,7 @@
 #include "physics/darcy_pressure_system.hpp"
 #include "physics/pair_pressure_system.hpp"
 #include "physics/particle_preform.hpp"
+#include "solvers/front_share.hpp"
 #include "solvers/linear_solver.hpp"
 #include "solvers/solver_core.hpp"
 #include "solvers/solver_registry.hpp"
@@ -82,10 +83,9 @@ class DarcyCvSolver final : public SolverCore {
   NeighbourLists lists_;
   PairConductances conductance_;
   ParticlePreformFields preform_fields_;
-  std::vector<double> fill_, inflow_, front_scale_;  // per particle
+  std::vector<double> fill_, inflow_;  // per particle
   std::vector<std::uint8_t> at_front_;
-  enum class ShareBy : std::uint8_t { front_flux, front_conductance, conductance };  // see fill_front
-  std::vector<ShareBy> front_share_;
+  FrontShares front_;  // see fill_front
   std::vector<double> pressure_gradient_;  // |grad p| of the last step at the nodes holding resin
   std::vector<std::uint8_t> filled_;   // per particle: a cavity node with f = 1
   // Each ambient node behind a vent with a cavity node at its mirror image across the vent line: the

@@ -6,6 +6,7 @@
 
 #include "solvers/darcy_cv_solver.hpp"
 #include "solvers/darcy_solution.hpp"
+#include "solvers/front_share.hpp"
 
 namespace lcmsph {
 
@@ -69,66 +70,23 @@ void DarcyCvSolver::mark_front_nodes() {
   }
 }
 
-// Per wet particle, what it sends to the dry nodes, all told, goes to the front nodes of its support in
-// proportion to what each of them takes from it (or, taking nothing, to their conductances; a wall with
-// no front node in reach shares it among its dry nodes by conductance).
+// Per wet particle, what it sends to the dry nodes goes to the front nodes of its support
+// (solvers/front_share.hpp).
 void DarcyCvSolver::share_flux_to_the_front() {
-  const std::size_t n = particles_.size();
-  front_scale_.assign(n, 0.0);
-  front_share_.assign(n, ShareBy::front_flux);
-#pragma omp parallel for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!wet(i)) continue;
-    double total = 0.0, by_flux = 0.0, by_front_conductance = 0.0, by_conductance = 0.0;
-    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists_.indices[k];
-      if (conductance_[k] == 0.0 || !dry(j)) continue;
-      const double q = pair_flux(i, k, j);
-      total += q;
-      by_conductance += conductance_[k];
-      if (!at_front_[j]) continue;
-      by_flux += std::max(q, 0.0);
-      by_front_conductance += conductance_[k];
-    }
-    if (total == 0.0) continue;
-    if (by_flux > 0.0) {
-      front_scale_[i] = total / by_flux;
-    } else if (by_front_conductance > 0.0) {
-      front_share_[i] = ShareBy::front_conductance;
-      front_scale_[i] = total / by_front_conductance;
-    } else {
-      front_share_[i] = ShareBy::conductance;
-      front_scale_[i] = total / by_conductance;
-    }
-  }
+  share_flux_to_the_front_of(lists_, conductance_, at_front_, [this](std::size_t i) { return wet(i); },
+                             [this](std::size_t j) { return dry(j); },
+                             [this](std::size_t i, std::uint32_t k, std::size_t j) { return pair_flux(i, k, j); },
+                             front_);
 }
 
 // inflow_ of every dry node, as a fraction of its area per second; returns the largest.
 double DarcyCvSolver::front_inflows() {
-  const std::size_t n = particles_.size();
   const std::vector<double>& eps = preform_fields_.porosity;
+  front_inflows_of(lists_, conductance_, at_front_, front_, [this](std::size_t i) { return dry(i); },
+                   [this](std::size_t j, std::uint32_t k, std::size_t i) { return pair_flux(j, k, i); },
+                   [&](std::size_t i) { return eps[i] * cell_area_; }, inflow_);
   double fastest = 0.0;
-#pragma omp parallel for schedule(static, 256) reduction(max : fastest)
-  for (std::size_t i = 0; i < n; ++i) {
-    inflow_[i] = 0.0;
-    if (!dry(i)) continue;
-    double q = 0.0;
-    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists_.indices[k];
-      if (conductance_[k] == 0.0 || front_scale_[j] == 0.0) continue;
-      switch (front_share_[j]) {
-        case ShareBy::front_flux:
-          if (at_front_[i]) q += front_scale_[j] * std::max(pair_flux(j, k, i), 0.0);
-          break;
-        case ShareBy::front_conductance:
-          if (at_front_[i]) q += front_scale_[j] * conductance_[k];
-          break;
-        case ShareBy::conductance: q += front_scale_[j] * conductance_[k]; break;
-      }
-    }
-    inflow_[i] = q / (eps[i] * cell_area_);
-    fastest = std::max(fastest, inflow_[i]);
-  }
+  for (double q : inflow_) fastest = std::max(fastest, q);
   return fastest;
 }
 

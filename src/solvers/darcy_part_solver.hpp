@@ -30,6 +30,7 @@
 #include "physics/darcy_pressure_system.hpp"
 #include "physics/pair_pressure_system.hpp"
 #include "physics/part_laplacian.hpp"
+#include "solvers/front_share.hpp"
 #include "solvers/linear_solver.hpp"
 #include "sph/kernel.hpp"
 #include "sph/lattice_neighbours.hpp"
@@ -131,11 +132,10 @@ class DarcyPartSolver {
   std::vector<Vec3> inward_;         // per particle: ... and its unit direction towards the part
   NeighbourLists lists_;
   std::vector<float> conductance_;
-  std::vector<double> fill_, inflow_, front_scale_;
+  std::vector<double> fill_, inflow_;
   std::vector<Vec3> pressure_gradient_;  // grad p of the last step at the nodes holding resin
   std::vector<std::uint8_t> filled_, at_front_;
-  enum class ShareBy : std::uint8_t { front_flux, front_conductance, conductance };
-  std::vector<ShareBy> front_share_;
+  FrontShares front_;
   struct VentMirror {
     std::uint32_t ambient, mirror;
     double ratio;

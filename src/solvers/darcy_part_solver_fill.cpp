@@ -9,6 +9,7 @@
 
 #include "solvers/darcy_part_solver.hpp"
 #include "solvers/darcy_solution.hpp"
+#include "solvers/front_share.hpp"
 
 namespace lcmsph {
 
@@ -54,37 +55,13 @@ void DarcyPartSolver::mark_front_nodes() {
     if (dry_wall_[i]) at_front_[i] = at_front_[static_cast<std::size_t>(wall_mirror_[i])];
 }
 
-// Per wet particle, what it sends to the dry nodes goes to the front nodes of its support in proportion
-// to what each of them takes (darcy_cv_solver_fill.cpp: the resin does not run a trickle ahead).
+// Per wet particle, what it sends to the dry nodes (and the walls standing for them) goes to the front
+// nodes of its support (solvers/front_share.hpp, as in 2D).
 void DarcyPartSolver::share_flux_to_the_front() {
-  const std::size_t n = particles_.size();
-  front_scale_.assign(n, 0.0);
-  front_share_.assign(n, ShareBy::front_flux);
-#pragma omp parallel for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!wet(i)) continue;
-    double total = 0.0, by_flux = 0.0, by_front_conductance = 0.0, by_conductance = 0.0;
-    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists_.indices[k];
-      if (!takes_inflow(j)) continue;
-      const double q = pair_flux(i, k, j);
-      total += q;
-      by_conductance += conductance_[k];
-      if (!at_front_[j]) continue;
-      by_flux += std::max(q, 0.0);
-      by_front_conductance += conductance_[k];
-    }
-    if (total == 0.0) continue;
-    if (by_flux > 0.0) {
-      front_scale_[i] = total / by_flux;
-    } else if (by_front_conductance > 0.0) {
-      front_share_[i] = ShareBy::front_conductance;
-      front_scale_[i] = total / by_front_conductance;
-    } else {
-      front_share_[i] = ShareBy::conductance;
-      front_scale_[i] = total / by_conductance;
-    }
-  }
+  share_flux_to_the_front_of(lists_, conductance_, at_front_, [this](std::size_t i) { return wet(i); },
+                             [this](std::size_t j) { return takes_inflow(j); },
+                             [this](std::size_t i, std::uint32_t k, std::size_t j) { return pair_flux(i, k, j); },
+                             front_);
 }
 
 // inflow_ of every dry node, as a fraction of its volume per second (with what the walls mirroring it
@@ -92,26 +69,9 @@ void DarcyPartSolver::share_flux_to_the_front() {
 double DarcyPartSolver::front_inflows() {
   const std::size_t n = particles_.size();
   const double cell = eps_ * dx_ * dx_ * dx_;
-#pragma omp parallel for schedule(static, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    inflow_[i] = 0.0;
-    if (!takes_inflow(i)) continue;
-    double q = 0.0;
-    for (std::uint32_t k = lists_.offsets[i]; k < lists_.offsets[i + 1]; ++k) {
-      const std::uint32_t j = lists_.indices[k];
-      if (front_scale_[j] == 0.0) continue;
-      switch (front_share_[j]) {
-        case ShareBy::front_flux:
-          if (at_front_[i]) q += front_scale_[j] * std::max(pair_flux(j, k, i), 0.0);
-          break;
-        case ShareBy::front_conductance:
-          if (at_front_[i]) q += front_scale_[j] * conductance_[k];
-          break;
-        case ShareBy::conductance: q += front_scale_[j] * conductance_[k]; break;
-      }
-    }
-    inflow_[i] = q / cell;
-  }
+  front_inflows_of(lists_, conductance_, at_front_, front_, [this](std::size_t i) { return takes_inflow(i); },
+                   [this](std::size_t j, std::uint32_t k, std::size_t i) { return pair_flux(j, k, i); },
+                   [cell](std::size_t) { return cell; }, inflow_);
   for (std::size_t i = 0; i < n; ++i)
     if (dry_wall_[i]) {
       inflow_[static_cast<std::size_t>(wall_mirror_[i])] += inflow_[i];
